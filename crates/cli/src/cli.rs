@@ -20,7 +20,7 @@ use groundvib_engine::halfspace::HalfSpace;
 use groundvib_engine::mix::{Mix, StreamSpec, VEHICLE_KEYS};
 use groundvib_engine::params::{self, apply_assignment};
 use groundvib_engine::presets;
-use groundvib_engine::railway::RailwayConfig;
+use groundvib_engine::railway::{Railway, RailwayConfig};
 use groundvib_engine::report::Report;
 use groundvib_engine::road::{IsoClass, TrackClass};
 use groundvib_engine::simulation::{chi2_band, Simulation};
@@ -102,21 +102,15 @@ pub enum Command {
 /// Options of `groundvib sensitivity`.
 #[derive(Debug, Args)]
 pub struct SensitivityArgs {
-    /// Parameters.
+    /// The model: parameters and, optionally, the railway.
     #[command(flatten)]
-    pub params: ParamArgs,
-    /// Railway mode, as for `psd --railway`.
-    #[arg(long, value_name = "KEY=VALUE,...", num_args = 0..=1, default_missing_value = "")]
-    pub railway: Option<String>,
+    pub model: ModelArgs,
     /// Which ground motion's band RMS.
     #[arg(long, value_enum, default_value_t = QuantityArg::Acceleration)]
     pub quantity: QuantityArg,
-    /// Lowest frequency of the band, Hz [default: 0.5].
-    #[arg(long, value_name = "F", allow_negative_numbers = true)]
-    pub fmin: Option<f64>,
-    /// Highest frequency of the band, Hz [default: 100].
-    #[arg(long, value_name = "F", allow_negative_numbers = true)]
-    pub fmax: Option<f64>,
+    /// The band [default: 0.5 to 100 Hz].
+    #[command(flatten)]
+    pub band: BandArgs,
     /// Output format (JSON only).
     #[arg(long, value_enum, default_value_t = JsonFormat::Json)]
     pub format: JsonFormat,
@@ -185,21 +179,15 @@ pub enum ReportFormat {
 /// Options of `groundvib report`.
 #[derive(Debug, Args)]
 pub struct ReportArgs {
-    /// Parameters.
+    /// The model: parameters and, optionally, the railway.
     #[command(flatten)]
-    pub params: ParamArgs,
-    /// Railway mode, as for `psd --railway`.
-    #[arg(long, value_name = "KEY=VALUE,...", num_args = 0..=1, default_missing_value = "")]
-    pub railway: Option<String>,
+    pub model: ModelArgs,
     /// A criterion to assess (repeatable) [default: iso-perception and fta-cat1].
     #[arg(long, value_name = "ID")]
     pub criterion: Vec<String>,
-    /// Lowest frequency, Hz [default: 1].
-    #[arg(long, value_name = "F", allow_negative_numbers = true)]
-    pub fmin: Option<f64>,
-    /// Highest frequency, Hz [default: 80].
-    #[arg(long, value_name = "F", allow_negative_numbers = true)]
-    pub fmax: Option<f64>,
+    /// The band of the assessment [default: 1 to 80 Hz, the criteria's range].
+    #[command(flatten)]
+    pub band: BandArgs,
     /// Duration of the time statistics, s.
     #[arg(
         long,
@@ -216,22 +204,16 @@ pub struct ReportArgs {
 /// Options of `groundvib bands`.
 #[derive(Debug, Args)]
 pub struct BandsArgs {
-    /// Parameters.
+    /// The model: parameters and, optionally, the railway.
     #[command(flatten)]
-    pub params: ParamArgs,
-    /// Railway mode, as for `psd --railway`.
-    #[arg(long, value_name = "KEY=VALUE,...", num_args = 0..=1, default_missing_value = "")]
-    pub railway: Option<String>,
+    pub model: ModelArgs,
     /// A criterion to assess (repeatable; `groundvib bands --help` lists none: see `groundvib
     /// criteria`).
     #[arg(long, value_name = "ID")]
     pub criterion: Vec<String>,
-    /// Lowest frequency, Hz (bands whose centre lies inside) [default: 1].
-    #[arg(long, value_name = "F", allow_negative_numbers = true)]
-    pub fmin: Option<f64>,
-    /// Highest frequency, Hz [default: 80].
-    #[arg(long, value_name = "F", allow_negative_numbers = true)]
-    pub fmax: Option<f64>,
+    /// The band of the assessment [default: 1 to 80 Hz, the criteria's range].
+    #[command(flatten)]
+    pub band: BandArgs,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Json)]
     pub format: Format,
@@ -251,12 +233,9 @@ pub enum SolveFor {
 /// Options of `groundvib solve`.
 #[derive(Debug, Args)]
 pub struct SolveArgs {
-    /// Parameters.
+    /// The model: parameters and, optionally, the railway (not with `--for flow`).
     #[command(flatten)]
-    pub params: ParamArgs,
-    /// Railway mode, as for `psd --railway` (not with `--for flow`).
-    #[arg(long, value_name = "KEY=VALUE,...", num_args = 0..=1, default_missing_value = "")]
-    pub railway: Option<String>,
+    pub model: ModelArgs,
     /// The criterion to meet.
     #[arg(long, value_name = "ID", required = true)]
     pub criterion: String,
@@ -270,32 +249,23 @@ pub struct SolveArgs {
     /// Upper end of the bracket [default: v 80 m/s, a 1000 m, flow 20 000 per hour].
     #[arg(long, value_name = "Y", allow_negative_numbers = true)]
     pub hi: Option<f64>,
-    /// Lowest frequency of the assessment, Hz [default: 1].
-    #[arg(long, value_name = "F", allow_negative_numbers = true)]
-    pub fmin: Option<f64>,
-    /// Highest frequency of the assessment, Hz [default: 80].
-    #[arg(long, value_name = "F", allow_negative_numbers = true)]
-    pub fmax: Option<f64>,
+    /// The band of the assessment [default: 1 to 80 Hz, the criteria's range].
+    #[command(flatten)]
+    pub band: BandArgs,
 }
 
 /// Options of `groundvib stats`.
 #[derive(Debug, Args)]
 pub struct StatsArgs {
-    /// Parameters.
+    /// The model: parameters and, optionally, the railway.
     #[command(flatten)]
-    pub params: ParamArgs,
-    /// Railway mode, as for `psd --railway`.
-    #[arg(long, value_name = "KEY=VALUE,...", num_args = 0..=1, default_missing_value = "")]
-    pub railway: Option<String>,
+    pub model: ModelArgs,
     /// Which ground motion.
     #[arg(long, value_enum, default_value_t = QuantityArg::Acceleration)]
     pub quantity: QuantityArg,
-    /// Lowest frequency of the band, Hz [default: 0.5].
-    #[arg(long, value_name = "F", allow_negative_numbers = true)]
-    pub fmin: Option<f64>,
-    /// Highest frequency of the band, Hz [default: 100].
-    #[arg(long, value_name = "F", allow_negative_numbers = true)]
-    pub fmax: Option<f64>,
+    /// The band [default: 0.5 to 100 Hz].
+    #[command(flatten)]
+    pub band: BandArgs,
     /// Duration over which the expected maximum is taken, s.
     #[arg(
         long,
@@ -380,6 +350,77 @@ pub struct ParamArgs {
         allow_negative_numbers = true
     )]
     pub axles: f64,
+}
+
+/// The model a command assesses: the parameters and, optionally, the railway.
+#[derive(Debug, Args)]
+pub struct ModelArgs {
+    /// Parameters.
+    #[command(flatten)]
+    pub params: ParamArgs,
+    /// Railway mode, as for `psd --railway`.
+    #[arg(long, value_name = "KEY=VALUE,...", num_args = 0..=1, default_missing_value = "")]
+    pub railway: Option<String>,
+}
+
+/// What [`ModelArgs::build`] gives: everything a command needs of the model.
+struct Built {
+    params: Params,
+    /// The railway as configured (railway mode).
+    config: Option<RailwayConfig>,
+    /// The railway validated with the parameters.
+    railway: Option<Railway>,
+    model: Model,
+    /// The validity notes that apply.
+    warnings: Vec<String>,
+}
+
+impl ModelArgs {
+    /// The parameters, the railway (`--railway`, or a parameter file's view), the model and
+    /// its validity notes.
+    ///
+    /// # Errors
+    /// [`Failure::Input`] naming the bad option, file or field.
+    fn build(&self) -> Result<Built, Failure> {
+        let params = assemble_params(&self.params)?;
+        let config = railway_choice(&self.params, self.railway.as_ref())?;
+        let railway = match &config {
+            Some(c) => Some(
+                c.build(&params)
+                    .map_err(|e| Failure::Input(format!("--railway: {e}")))?,
+            ),
+            None => None,
+        };
+        let (model, warnings) = model_for(&params, config.as_ref())?;
+        Ok(Built {
+            params,
+            config,
+            railway,
+            model,
+            warnings,
+        })
+    }
+}
+
+/// A frequency band, `--fmin` and `--fmax`, whose defaults are the command's.
+#[derive(Debug, Args)]
+pub struct BandArgs {
+    /// Lowest frequency, Hz.
+    #[arg(long, value_name = "F", allow_negative_numbers = true)]
+    pub fmin: Option<f64>,
+    /// Highest frequency, Hz.
+    #[arg(long, value_name = "F", allow_negative_numbers = true)]
+    pub fmax: Option<f64>,
+}
+
+impl BandArgs {
+    /// The band, with `default` for what is not given.
+    fn or(&self, default: (f64, f64)) -> (f64, f64) {
+        (
+            self.fmin.unwrap_or(default.0),
+            self.fmax.unwrap_or(default.1),
+        )
+    }
 }
 
 /// Options of `groundvib psd`.
@@ -1313,18 +1354,13 @@ fn vary_psd(a: &PsdArgs, params: &Params, warnings: Vec<String>) -> Result<Outpu
 
 /// `groundvib sensitivity`: the elasticities, sorted by magnitude.
 fn sensitivity_cmd(a: &SensitivityArgs) -> Result<Output, Failure> {
-    let params = assemble_params(&a.params)?;
-    let railway = match railway_choice(&a.params, a.railway.as_ref())? {
-        Some(c) => Some(
-            c.build(&params)
-                .map_err(|e| Failure::Input(format!("--railway: {e}")))?,
-        ),
-        None => None,
-    };
-    let (lo, hi) = (
-        a.fmin.unwrap_or(DEFAULT_FMIN_HZ),
-        a.fmax.unwrap_or(DEFAULT_FMAX_HZ),
-    );
+    let Built {
+        params,
+        railway,
+        warnings,
+        ..
+    } = a.model.build()?;
+    let (lo, hi) = a.band.or((DEFAULT_FMIN_HZ, DEFAULT_FMAX_HZ));
     let e = elasticities(&params, railway.as_ref(), a.quantity.engine(), lo, hi)
         .map_err(|e| Failure::Input(format!("--fmin/--fmax: {e}")))?;
     // Written by hand: the keys in the order of the elasticities' magnitude.
@@ -1332,7 +1368,6 @@ fn sensitivity_cmd(a: &SensitivityArgs) -> Result<Output, Failure> {
         .iter()
         .map(|(k, v)| format!("\"{k}\":{}", v.map_or(Value::Null, Value::from)))
         .collect();
-    let warnings: Vec<String> = params.warnings().iter().map(ToString::to_string).collect();
     Ok(Output {
         stdout: format!(
             "{{\"elasticities\":{{{}}},\"band_hz\":[{},{}],\"quantity\":\"{}\"}}\n",
@@ -1426,13 +1461,12 @@ fn presets_cmd() -> Result<Output, Failure> {
 /// `groundvib stats`: the time statistics over the band, JSON with the documented keys in
 /// order; the validity notes go to stderr.
 fn stats_cmd(a: &StatsArgs) -> Result<Output, Failure> {
-    let params = assemble_params(&a.params)?;
-    let railway = railway_choice(&a.params, a.railway.as_ref())?;
-    let (model, mut warnings) = model_for(&params, railway.as_ref())?;
-    let (lo, hi) = (
-        a.fmin.unwrap_or(DEFAULT_FMIN_HZ),
-        a.fmax.unwrap_or(DEFAULT_FMAX_HZ),
-    );
+    let Built {
+        model,
+        mut warnings,
+        ..
+    } = a.model.build()?;
+    let (lo, hi) = a.band.or((DEFAULT_FMIN_HZ, DEFAULT_FMAX_HZ));
     let q = a.quantity.engine();
     let moments = model
         .moments(q, lo, hi)
@@ -1553,18 +1587,15 @@ fn criterion(id: &str) -> Result<&'static Criterion, Failure> {
 
 /// `groundvib bands`: the one-third-octave velocity table and the criteria's verdicts.
 fn bands_cmd(a: &BandsArgs) -> Result<Output, Failure> {
-    let params = assemble_params(&a.params)?;
-    let railway = railway_choice(&a.params, a.railway.as_ref())?;
-    let (model, warnings) = model_for(&params, railway.as_ref())?;
+    let Built {
+        model, warnings, ..
+    } = a.model.build()?;
     let criteria: Vec<&Criterion> = a
         .criterion
         .iter()
         .map(|id| criterion(id))
         .collect::<Result<_, _>>()?;
-    let (lo, hi) = (
-        a.fmin.unwrap_or(ASSESS_BAND_HZ.0),
-        a.fmax.unwrap_or(ASSESS_BAND_HZ.1),
-    );
+    let (lo, hi) = a.band.or(ASSESS_BAND_HZ);
     let bands = model_band_rms(&model, Quantity::Velocity, lo, hi)
         .map_err(|e| Failure::Input(format!("--fmin/--fmax: {e}")))?;
     let overall = model
@@ -1756,9 +1787,12 @@ const REPORT_CRITERIA: [&str; 2] = ["iso-perception", "fta-cat1"];
 
 /// `groundvib report`: the summary as Markdown or JSON.
 fn report_cmd(a: &ReportArgs) -> Result<Output, Failure> {
-    let params = assemble_params(&a.params)?;
-    let railway = railway_choice(&a.params, a.railway.as_ref())?;
-    let (model, _) = model_for(&params, railway.as_ref())?;
+    let Built {
+        params,
+        config,
+        model,
+        ..
+    } = a.model.build()?;
     let ids: Vec<&str> = if a.criterion.is_empty() {
         REPORT_CRITERIA.to_vec()
     } else {
@@ -1768,14 +1802,11 @@ fn report_cmd(a: &ReportArgs) -> Result<Output, Failure> {
         .iter()
         .map(|id| criterion(id))
         .collect::<Result<_, _>>()?;
-    let band = (
-        a.fmin.unwrap_or(ASSESS_BAND_HZ.0),
-        a.fmax.unwrap_or(ASSESS_BAND_HZ.1),
-    );
+    let band = a.band.or(ASSESS_BAND_HZ);
     let report = Report::build(
         &model,
         &params,
-        railway.as_ref(),
+        config.as_ref(),
         &criteria,
         band,
         a.duration,
@@ -1804,39 +1835,30 @@ fn json_number(x: f64) -> Value {
 
 /// `groundvib solve`: where the criterion is just met.
 fn solve_cmd(a: &SolveArgs) -> Result<Output, Failure> {
-    let params = assemble_params(&a.params)?;
+    let Built {
+        params, railway, ..
+    } = a.model.build()?;
     let c = criterion(&a.criterion)?;
     let (variable, name, default) = match a.solve_for {
         SolveFor::V => (Variable::Speed, "v", (2.0, 80.0)),
         SolveFor::A => (Variable::Distance, "a", (1.0, 1000.0)),
         SolveFor::Flow => {
-            if railway_choice(&a.params, a.railway.as_ref())?.is_some() {
+            if railway.is_some() {
                 return Err(Failure::Input(
                     "--for flow counts road vehicles: not with --railway (vary trains_per_hour instead)".into(),
                 ));
             }
             (
                 Variable::Flow {
-                    axles: a.params.axles,
+                    axles: a.model.params.axles,
                 },
                 "flow",
                 (1.0, 20_000.0),
             )
         }
     };
-    let railway = match railway_choice(&a.params, a.railway.as_ref())? {
-        Some(config) => Some(
-            config
-                .build(&params)
-                .map_err(|e| Failure::Input(format!("--railway: {e}")))?,
-        ),
-        None => None,
-    };
     let bracket = (a.lo.unwrap_or(default.0), a.hi.unwrap_or(default.1));
-    let band = (
-        a.fmin.unwrap_or(ASSESS_BAND_HZ.0),
-        a.fmax.unwrap_or(ASSESS_BAND_HZ.1),
-    );
+    let band = a.band.or(ASSESS_BAND_HZ);
     let mut warnings: Vec<String> = Vec::new();
     match solve(&params, railway.as_ref(), c, variable, bracket, band) {
         Ok(s) => {

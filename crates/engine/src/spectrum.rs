@@ -320,6 +320,15 @@ impl Curve {
     /// assert!((fast / exact - 1.0).abs() < 1e-2);
     /// ```
     pub fn band_rms(&self, f_lo: f64, f_hi: f64) -> f64 {
+        finite_or_zero(self.weighted_integral(0, f_lo, f_hi).max(0.0).sqrt())
+    }
+
+    /// `∫ (2πf)^k G(f) df` over `[f_lo, f_hi]` (clipped to the curve) of the one-sided
+    /// per-Hz form of the curve as drawn: a power law between neighbouring samples (a straight
+    /// line where a value is not positive), or a constant over each cell of a cell-averaged
+    /// curve; exact for that curve. `k = 0` is the mean square; see
+    /// [`crate::stats::Moments::from_curve`] for the others.
+    pub fn weighted_integral(&self, k: i32, f_lo: f64, f_hi: f64) -> f64 {
         let to_one_sided = Convention::OneSidedHz.factor() / self.convention.factor();
         let f = &self.frequency_hz;
         let mut sum = 0.0;
@@ -328,7 +337,8 @@ impl Curve {
             for (i, y) in self.psd.iter().enumerate() {
                 let (a, b) = (e[i].max(f_lo), e[i + 1].min(f_hi));
                 if b > a {
-                    sum += y * to_one_sided * (b - a);
+                    let kk = f64::from(k + 1);
+                    sum += y * to_one_sided * TAU.powi(k) * (b.powi(k + 1) - a.powi(k + 1)) / kk;
                 }
             }
         } else {
@@ -339,10 +349,10 @@ impl Curve {
                 }
                 let (f1, f2) = (f[i - 1], f[i]);
                 let (y1, y2) = (self.psd[i - 1] * to_one_sided, self.psd[i] * to_one_sided);
-                sum += power_law_integral(f1, y1, f2, y2, a, b);
+                sum += power_law_integral(k, f1, y1, f2, y2, a, b);
             }
         }
-        finite_or_zero(sum.max(0.0).sqrt())
+        sum
     }
 
     /// Local maxima of the sampled curve (no model evaluations), refined by a parabola through
@@ -379,16 +389,24 @@ impl Curve {
     }
 }
 
-/// `∫_a^b y(f) df` with `y` the power law through `(f1, y1)` and `(f2, y2)`, `f1 ≤ a < b ≤ f2`
-/// (trapezoid when a sample is zero).
-fn power_law_integral(f1: f64, y1: f64, f2: f64, y2: f64, a: f64, b: f64) -> f64 {
+/// `∫_a^b (2πf)^k y(f) df` with `y` the power law through `(f1, y1)` and `(f2, y2)`,
+/// `f1 ≤ a < b ≤ f2` (the straight line when a sample is not positive).
+#[allow(clippy::too_many_arguments)]
+fn power_law_integral(k: i32, f1: f64, y1: f64, f2: f64, y2: f64, a: f64, b: f64) -> f64 {
+    let w = TAU.powi(k);
     if !(y1 > 0.0 && y2 > 0.0) {
-        let lerp = |x: f64| y1 + (y2 - y1) * (x - f1) / (f2 - f1);
-        return 0.5 * (lerp(a) + lerp(b)) * (b - a);
+        // A straight line G = c0 + c1 f: ∫ f^k (c0 + c1 f) df.
+        let c1 = (y2 - y1) / (f2 - f1);
+        let c0 = y1 - c1 * f1;
+        let kk = f64::from(k);
+        return w
+            * (c0 * (b.powi(k + 1) - a.powi(k + 1)) / (kk + 1.0)
+                + c1 * (b.powi(k + 2) - a.powi(k + 2)) / (kk + 2.0));
     }
-    let p = (y2 / y1).ln() / (f2 / f1).ln();
+    // G f^k is the power law of exponent p.
+    let p = (y2 / y1).ln() / (f2 / f1).ln() + f64::from(k);
     let q = p + 1.0;
-    let ya = y1 * (a / f1).powf(p);
+    let ya = w * y1 * (a / f1).powf(p - f64::from(k)) * a.powi(k);
     if q.abs() < 1e-9 {
         ya * a * (b / a).ln()
     } else {

@@ -89,64 +89,15 @@ impl Moments {
     /// assert!((m.m2 / (2.0 * tau2 * 26.0 / 3.0) - 1.0).abs() < 1e-12);
     /// ```
     pub fn from_curve(curve: &Curve, f_lo: f64, f_hi: f64) -> Self {
-        let to_one_sided = Convention::OneSidedHz.factor() / curve.convention.factor();
-        let f = &curve.frequency_hz;
-        let mut m = [0.0; 4];
-        if curve.cell_averaged && !f.is_empty() {
-            let e = crate::spectrum::cell_edges(f);
-            for (i, y) in curve.psd.iter().enumerate() {
-                let (a, b) = (e[i].max(f_lo), e[i + 1].min(f_hi));
-                if b > a {
-                    for (mk, k) in m.iter_mut().zip(ORDERS) {
-                        *mk += y * to_one_sided * power_integral(k, a, b);
-                    }
-                }
+        let m = ORDERS.map(|k| {
+            let x = curve.weighted_integral(k, f_lo, f_hi);
+            if x.is_finite() {
+                x.max(0.0)
+            } else {
+                0.0
             }
-        } else {
-            for i in 1..f.len() {
-                let (a, b) = (f[i - 1].max(f_lo), f[i].min(f_hi));
-                if b <= a || b.is_nan() || a.is_nan() {
-                    continue;
-                }
-                let (f1, f2) = (f[i - 1], f[i]);
-                let (y1, y2) = (curve.psd[i - 1] * to_one_sided, curve.psd[i] * to_one_sided);
-                for (mk, k) in m.iter_mut().zip(ORDERS) {
-                    *mk += weighted_power_law(k, f1, y1, f2, y2, a, b);
-                }
-            }
-        }
-        Self::from_array(
-            m.map(|x| if x.is_finite() { x.max(0.0) } else { 0.0 }),
-            (f_lo, f_hi),
-        )
-    }
-}
-
-/// `∫_a^b (2πf)^k df`.
-fn power_integral(k: i32, a: f64, b: f64) -> f64 {
-    let kk = f64::from(k + 1);
-    TAU.powi(k) * (b.powi(k + 1) - a.powi(k + 1)) / kk
-}
-
-/// `∫_a^b (2πf)^k G(f) df` with `G` the power law (or, where a value is not positive, the
-/// straight line) through `(f1, y1)`, `(f2, y2)`.
-fn weighted_power_law(k: i32, f1: f64, y1: f64, f2: f64, y2: f64, a: f64, b: f64) -> f64 {
-    if !(y1 > 0.0 && y2 > 0.0) {
-        // A straight line: ∫ (2πf)^k (c0 + c1 f) df.
-        let c1 = (y2 - y1) / (f2 - f1);
-        let c0 = y1 - c1 * f1;
-        let kk = f64::from(k);
-        return TAU.powi(k)
-            * (c0 * (b.powi(k + 1) - a.powi(k + 1)) / (kk + 1.0)
-                + c1 * (b.powi(k + 2) - a.powi(k + 2)) / (kk + 2.0));
-    }
-    let p = (y2 / y1).ln() / (f2 / f1).ln() + f64::from(k);
-    let q = p + 1.0;
-    let ya = y1 * (a / f1).powf(p - f64::from(k)) * TAU.powi(k) * a.powi(k);
-    if q.abs() < 1e-9 {
-        ya * a * (b / a).ln()
-    } else {
-        ya * a / q * ((b / a).powf(q) - 1.0)
+        });
+        Self::from_array(m, (f_lo, f_hi))
     }
 }
 
