@@ -248,6 +248,41 @@ impl TimeStats {
         self.zero_upcrossing_rate_hz * self.duration_s >= DAVENPORT_MIN_CROSSINGS
     }
 
+    /// Davenport's expected largest magnitude `E[max |x|]` in the duration and its standard
+    /// deviation: as [`TimeStats::expected_max`], with the crossings of both `+x` and `−x`
+    /// counted (rate `2ν0`, since the process is symmetric). This is the statistic of a peak
+    /// particle velocity (PPV), the largest absolute velocity of a record.
+    ///
+    /// ```
+    /// use groundvib_engine::stats::{Moments, TimeStats};
+    /// let w = 2.0 * std::f64::consts::PI * 5.0;
+    /// let m = Moments { m0: 1.0, m1: w, m2: w * w, m4: w.powi(4), band_hz: (4.9, 5.1) };
+    /// let s = TimeStats::new(&m, 100.0).unwrap();
+    /// // 2ν0T = 1000: √(2 ln 1000) + 0.5772/√(2 ln 1000) = 3.7169 + 0.1553.
+    /// let (peak, _) = s.expected_abs_max();
+    /// assert!((peak - 3.8722).abs() < 1e-4);
+    /// assert!(peak > s.expected_max);
+    /// ```
+    pub fn expected_abs_max(&self) -> (f64, f64) {
+        let n = 2.0 * self.zero_upcrossing_rate_hz * self.duration_s;
+        let r = (2.0 * n.ln()).sqrt();
+        (
+            self.rms * (r + EULER_GAMMA / r),
+            self.rms * core::f64::consts::PI / 6f64.sqrt() / r,
+        )
+    }
+
+    /// The probability that `|x|` passes the level `x ≥ 0` at least once in the duration:
+    /// `1 − exp(−2ν_x T)` (the crossings of `+x` and of `−x`).
+    ///
+    /// # Errors
+    /// As [`TimeStats::exceedance_probability`].
+    pub fn abs_exceedance_probability(&self, x: f64) -> Result<f64, Error> {
+        let p = self.exceedance_probability(x)?;
+        // 1 − (1 − p)² = 1 − exp(−2 ν_x T).
+        Ok(p * (2.0 - p))
+    }
+
     /// Rice's mean rate of up-crossings of the level `x`, `ν0 exp(−x²/2σ²)`, Hz.
     pub fn upcrossing_rate_hz(&self, x: f64) -> f64 {
         self.zero_upcrossing_rate_hz * (-x * x / (2.0 * self.moments.m0)).exp()

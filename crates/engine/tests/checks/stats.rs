@@ -235,6 +235,25 @@ fn synthesised_records_cross_and_peak_as_predicted() {
         "sd {sd} vs {}",
         s.expected_max_sd
     );
+    // The largest magnitude (a PPV's statistic) against the block maxima of |x|.
+    let abs_blocks: Vec<f64> = x
+        .chunks_exact(per)
+        .map(|c| c.iter().fold(0.0f64, |m, v| m.max(v.abs())))
+        .collect();
+    let abs_mean = abs_blocks.iter().sum::<f64>() / nb;
+    let (peak, peak_sd) = s.expected_abs_max();
+    assert!(
+        (abs_mean - peak).abs()
+            < TEST_WELCH_SIGMAS * peak_sd / nb.sqrt() + TEST_DAVENPORT_MODEL_SIGMA * s.rms,
+        "mean block |max| {abs_mean}, Davenport with 2ν0 {peak}"
+    );
+    let pa = s.abs_exceedance_probability(peak).unwrap();
+    let frac = abs_blocks.iter().filter(|b| **b > peak).count() as f64 / nb;
+    assert!(
+        (frac - pa).abs()
+            < TEST_WELCH_SIGMAS * (pa * (1.0 - pa) / nb).sqrt() + TEST_EXCEEDANCE_MODEL,
+        "|x| exceedance fraction {frac} vs {pa}"
+    );
     // The exceedance probability of a level near the median maximum against the fraction of
     // blocks whose maximum passes it (binomial standard error, plus TEST_EXCEEDANCE_MODEL for
     // the Poisson model of the up-crossings).
