@@ -22,7 +22,7 @@
 //! Two kinds of file are read from a [`Table`]:
 //!
 //! * a **record file** ([`TimeSeries`]): first column time in seconds, uniformly sampled
-//!   (within [`TIME_STEP_REL_TOL`]), then one column per station;
+//!   (within [`TIME_STEP_REL_TOL`](crate::tolerances::TIME_STEP_REL_TOL)), then one column per station;
 //! * a **spectrum file** ([`SpectrumTable`]): first column frequency in Hz, strictly increasing
 //!   and `>= 0`, then one or more PSD columns, each value `>= 0`.
 //!

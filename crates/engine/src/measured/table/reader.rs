@@ -258,7 +258,7 @@ impl TableReader {
 /// [`TableReader::finish`]).
 ///
 /// # Errors
-/// [`Error::Parse`] naming the line and column; see the [module docs](self) and
+/// [`Error::Parse`] naming the line and column; see the [module docs](super) and
 /// [`TableReader::finish`].
 ///
 /// ```
