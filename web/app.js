@@ -1,8 +1,12 @@
-// groundvib explorer: the page's glue. The physics and the drawing live in the wasm module
-// (crates/wasm), started by web/wasm.js (no inline script: see the Content-Security-Policy).
-// The state is the page model (web/model.js); the redraw scheduler (web/redraw.js) computes
-// through the backend (web/backend.js); each view module follows the model.
-import { loadWasm } from "./wasm.js";
+// groundvib explorer: the page's glue. The physics and the drawing live in the wasm modules
+// (crates/wasm, started by web/wasm.js: no inline script, see the Content-Security-Policy;
+// the teaching panels' and the measured data's modules load when first used, in their own
+// workers). The state is the page model (web/model.js); the redraw scheduler (web/redraw.js)
+// computes through the backend (web/backend.js) in a pool of workers (web/pool.js) and draws
+// on this thread; each view module follows the model.
+import { coreModule, loadWasm } from "./wasm.js";
+import { createPool, poolSize } from "./pool.js";
+import { pixelRatio } from "./limits.js";
 import { messageOf } from "./format.js";
 import { createModel } from "./model.js";
 import { bindingChecks, explorerBackend } from "./backend.js";
@@ -87,7 +91,7 @@ function start(wasm) {
   const canvas = document.getElementById("psd-plot");
   const explorer = new wasm.Explorer(canvas);
   window.groundvibExplorer = explorer; // a handle for the console and the end-to-end tests
-  const backend = explorerBackend(explorer);
+  const backend = explorerBackend(explorer, { wasm });
   const overlay = document.getElementById("psd-overlay");
   const plot = setupPlot({ model, canvas, overlay, explorer, limits, onResize: () => redraw.request() });
   // The engine's default axis; half of its frequencies while a slider is dragged.
@@ -96,6 +100,7 @@ function start(wasm) {
     model,
     backend,
     prepare: plot.size,
+    ratio: () => pixelRatio(limits),
     points: () => (controls.dragging() ? points / 2 : points),
     railDefaults: RAIL_DEFAULTS,
   });
@@ -123,8 +128,9 @@ function start(wasm) {
     railFields: PRESETS.railway_fields,
     bad: restored.bad,
   });
-  backend.addLayer(setupTeach(wasm, { explorer, model, redraw, defaults: DEFAULTS, words }).draw);
-  setupMeasured(wasm, { explorer, model, redraw });
+  const teach = setupTeach(wasm, { explorer, model, redraw, defaults: DEFAULTS, words });
+  backend.addLayer(teach.draw);
+  const measured = setupMeasured(wasm, { explorer, model, redraw });
   if (embed) {
     document.body.classList.add("embed");
     for (const el of document.querySelectorAll("header, footer, main > section, .workbench > section:not(.plot):not(.controls)")) el.hidden = true;
@@ -152,5 +158,47 @@ function start(wasm) {
     share.say(read.bad.length ? "Link applied, except the entries named above." : "Link applied.");
   }
   redraw.request();
+
+  // The compute workers start once the first curve is on its way (computed on this thread:
+  // the pool is not ready yet); every later curve is computed in them.
+  const workers = typeof Worker === "function" ? poolSize() : 0;
+  let pool = null;
+  if (workers > 0) {
+    try {
+      pool = createPool(coreModule(), workers);
+      backend.setPool(pool);
+    } catch (e) {
+      console.warn(`groundvib: no compute workers (${messageOf(e)}); computing on the page's thread`);
+    }
+  }
+  // A handle for the end-to-end tests and the bench (scripts/bench-page.mjs).
+  window.groundvibPage = {
+    /** Resolves when no curve, panel or measured-data call is waiting to be drawn. */
+    async idle() {
+      for (;;) {
+        await redraw.idle();
+        await teach.idle();
+        if (redraw.busy() || teach.busy()) continue;
+        return;
+      }
+    },
+    /** {requests, computed, drawn} of the redraw scheduler. */
+    stats: () => redraw.stats(),
+    /** The pool's size (0 without workers), whether it computes the curves yet, its last job's times. */
+    pool: () => ({ size: pool ? pool.size : 0, ready: Boolean(backend.pool()), timing: pool ? pool.timing() : null }),
+    /** The curve of `state` (default: the last drawn) computed on this thread, as the pool would. */
+    computeHere(state = model.shown.state) {
+      const plan = explorer.plan(state.params, {
+        quantity: state.quantity,
+        spectrum: state.spectrum,
+        db: state.db,
+        points: limits.axis.points,
+        railway: state.mode === "rail" ? { ...state.railway } : null,
+      });
+      const main = plan.find((it) => it.part === "main");
+      return wasm.compute_curve(main.params, main.options, 0, main.options.points);
+    },
+    measured,
+  };
 }
 

@@ -2,24 +2,42 @@
 // checks of a model patch.
 //
 // The scheduler sees one small interface:
-//   backend.compute({ state, points, dpr }) -> Promise<{ summary }>   (rejects with the
-//                                               binding's Error, `key` naming the bad entry)
-//   backend.draw(result)                      puts a computed result on the page
-// Today's backend is the wasm Explorer on the page's thread: its update() validates, computes
-// and draws the main plot in one call, so compute() resolves at once with the plot already
-// drawn, and draw() draws the layers that read the Explorer's last curve (the open teaching
-// panels). A pool of Web Workers would resolve compute() later, with the curves, and draw()
-// would paint them; the scheduler drops results that a newer request has overtaken.
+//   backend.compute({ state, points, dpr }) -> Promise<result>  (rejects with the binding's
+//                                               Error, `key` naming the bad entry)
+//   backend.draw(result, { dpr }) -> summary    puts a computed result on the main plot
+//   backend.layers(result, summary)            then the layers (the open teaching panels)
+// compute() asks the explorer what the drawing needs (Explorer.plan: the curve, the pins not
+// computed yet, the measured stations' and the receivers' lines; the state is validated
+// there, on the page's thread, so a bad value is refused at once) and has it computed by the
+// pool of workers (web/pool.js), or on the page's thread until the pool has started (the
+// first curve) or where there are no workers. draw() hands the merged curves to
+// Explorer.show, which draws the main plot without computing, then calls the layers (the
+// open teaching panels, which draw in their own worker).
+import { poolSize } from "./pool.js";
 
 /**
- * The backend of the wasm `explorer` (bound to the main plot's canvas). Pins and receivers
- * are handed over when the state's lists change. Returns {compute, draw, addLayer(fn)}:
- * `addLayer` adds a drawing made by draw() after each computed result.
+ * The backend of the wasm `explorer` (bound to the main plot's canvas). `wasm`: the core
+ * bindings (for compute_curve on the page's thread); `pool`: a started pool or null. Pins and
+ * receivers are handed over when the state's lists change. Returns {compute, draw, layers,
+ * addLayer(fn), setPool(pool), pool()}: `addLayer(fn)` adds `fn({state, options, summary})`,
+ * called by layers() after each drawing.
  */
-export function explorerBackend(explorer) {
+export function explorerBackend(explorer, { wasm, pool = null } = {}) {
   let pins = [];
   let receivers = [];
+  let workers = pool;
+  let poolReady = false;
   const layers = [];
+  // The integrand evaluations per frequency of the last main curve: each frequency's cost,
+  // to balance the workers' blocks (a vehicle mode's neighbourhood costs more).
+  let lastEvals = null;
+
+  function watchPool(p) {
+    workers = p;
+    poolReady = false;
+    if (p) p.ready.then(() => (poolReady = workers === p), () => (workers = workers === p ? null : workers));
+  }
+  watchPool(pool);
 
   /** Give the explorer the state's pins (only the new ones when the list grew). */
   function handOverPins(next) {
@@ -38,6 +56,30 @@ export function explorerBackend(explorer) {
     pins = next;
   }
 
+  /** The estimated cost of frequency i of a plan item: the last curve's count there. */
+  function cost(item, i) {
+    if (!lastEvals || lastEvals.length < 2) return 1;
+    const n = item.options.points;
+    const j = n > 1 ? Math.round((i / (n - 1)) * (lastEvals.length - 1)) : 0;
+    return Math.max(1, lastEvals[j]);
+  }
+
+  /** Every item of the plan on the page's thread. */
+  function inline(plan) {
+    return plan.map((it) => wasm.compute_curve(it.params, it.options, 0, it.options.points));
+  }
+
+  function optionsOf(state, points, dpr) {
+    return {
+      quantity: state.quantity,
+      spectrum: state.spectrum,
+      db: state.db,
+      dpr,
+      points,
+      railway: state.mode === "rail" ? { ...state.railway } : null,
+    };
+  }
+
   return {
     async compute({ state, points, dpr }) {
       handOverPins(state.pins);
@@ -45,22 +87,31 @@ export function explorerBackend(explorer) {
         explorer.set_receivers(new Float64Array(state.receivers));
         receivers = state.receivers;
       }
-      const summary = explorer.update(state.params, {
-        quantity: state.quantity,
-        spectrum: state.spectrum,
-        db: state.db,
-        dpr,
-        points,
-        railway: state.mode === "rail" ? { ...state.railway } : null,
-      });
-      return { summary };
+      const options = optionsOf(state, points, dpr);
+      const plan = explorer.plan(state.params, options); // validates: throws a keyed Error
+      const onPool = Boolean(workers && poolReady);
+      const computed = onPool ? await workers.run(plan, cost) : inline(plan);
+      const results = plan.map((it, i) => ({ part: it.part, id: it.id, ...computed[i] }));
+      return { state, options, results, onPool };
     },
-    draw(result) {
-      for (const layer of layers) layer(result);
+    draw(result, { dpr } = {}) {
+      const options = dpr === undefined ? result.options : { ...result.options, dpr };
+      const summary = explorer.show(result.state.params, options, result.results);
+      const main = result.results.find((r) => r.part === "main");
+      if (main && main.evaluations.length > 1) lastEvals = main.evaluations;
+      result.drawnOptions = options;
+      return summary;
+    },
+    layers(result, summary) {
+      for (const layer of layers) layer({ state: result.state, options: result.drawnOptions || result.options, summary });
     },
     addLayer(fn) {
       layers.push(fn);
     },
+    setPool: watchPool,
+    /** The pool ({size, ...}) once started and ready, else null. */
+    pool: () => (workers && poolReady ? workers : null),
+    poolSize,
   };
 }
 

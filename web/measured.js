@@ -1,18 +1,27 @@
 // groundvib "Measured data" panel: DOM wiring only. Reading, analysis, fit and drawing are in
-// the wasm module (crates/wasm/src/measured.rs). The file is read here, in chunks, and never
-// leaves the browser.
+// the groundvib-measured wasm module (crates/wasm-measured), which runs in its own worker
+// (web/measured-worker.js), started with the first file: the worker reads the file in
+// chunks (the page shows the progress) and answers the panel's calls; the plots come back as
+// ImageBitmaps. The file never leaves the browser. Cancel stops the worker at once (a read
+// or an analysis); after a cancelled analysis the file is read again, in a new worker, when
+// it is next needed.
 import { fmt, megabytes, prettyUnit } from "./format.js";
 import { drawnParams } from "./model.js";
 import { pixelRatio } from "./limits.js";
+import { startWorker } from "./worker-rpc.js";
 
-const CHUNK = 1 << 20; // bytes per push into the wasm reader
-// Records with more samples (all stations together) are analysed on request only: the
-// analysis runs on the page's thread, 0.2–0.4 s per million samples on the 2-core test machine.
+// Records with more samples (all stations together) are analysed on request only (0.2–0.4 s
+// per million samples on the 2-core test machine, in the worker: the page stays usable).
 const AUTO_ANALYSE_SAMPLES = 600_000;
 
-/** Let the browser paint and handle input before the next piece of work. */
-function yieldToBrowser() {
-  return new Promise((resolve) => setTimeout(resolve, 0));
+/** Show a worker's drawing on `canvas` (sized to the bitmap); the bitmap is released. */
+function blit(canvas, bitmap) {
+  if (canvas.width !== bitmap.width || canvas.height !== bitmap.height) {
+    canvas.width = bitmap.width;
+    canvas.height = bitmap.height;
+  }
+  canvas.getContext("2d").drawImage(bitmap, 0, 0);
+  bitmap.close();
 }
 
 function nextFrame() {
@@ -33,7 +42,8 @@ function el(tag, props = {}, ...children) {
 
 /**
  * Wire the panel. `page`: {explorer, model (the page model: the fit reads its drawn
- * parameters, "Use in model" writes into it), redraw (the scheduler: request())}.
+ * parameters, "Use in model" writes into it), redraw (the scheduler: request())}. Returns
+ * {loaded()}: whether the measured-data module has been started (for the tests).
  */
 export function setupMeasured(wasm, page) {
   const params = () => drawnParams(page.model);
@@ -96,11 +106,15 @@ export function setupMeasured(wasm, page) {
   settingInputs.segment.addEventListener("input", () => (segmentEdited = true));
   spreadingSelect.value = defaults.fit.spreading;
 
-  let measured = null; // the wasm Measured handle
-  let info = null; // its info()
+  // The worker holding the file's table: {worker, file, kind}; worker null after a cancelled
+  // analysis (the file is read again when next needed).
+  let session = null;
+  let active = null; // the worker of a running read or analysis (what Cancel stops)
+  let info = null; // the table's info()
   let analysis = null; // the last analysis summary
   let fitted = null; // {v_r, damping} of the last fit
-  let generation = 0; // bumps on every new file: a running read stops
+  let generation = 0; // bumps on every new file and on Cancel: what runs for the old one stops
+  let started = false; // whether the measured-data module was ever started
   let fileName = "";
 
   function setState(state) {
@@ -135,15 +149,80 @@ export function setupMeasured(wasm, page) {
     if (f) load(f);
   });
   cancelButton.addEventListener("click", () => {
+    const analysing = section.dataset.state === "analysing";
     generation++;
     cancelButton.hidden = true;
-    progressText.textContent = "Reading cancelled.";
-    setState("idle");
+    if (active) active.terminate("cancelled");
+    active = null;
+    if (analysing && session) {
+      // The table went with the worker: it is read again when next needed.
+      session.worker = null;
+      progressText.textContent = "Analysis cancelled.";
+      summary.textContent = "Analysis cancelled: press “Analyse” to compute it again.";
+      analyseButton.classList.add("attention");
+      setState("loaded");
+    } else {
+      session = null;
+      progressText.textContent = "Reading cancelled.";
+      setState("idle");
+    }
   });
 
+  /** A worker reading `file`, with its progress on the panel's bar while `gen` is current. */
+  async function readInWorker(file, gen, t0) {
+    const worker = startWorker(new URL("./measured-worker.js", import.meta.url));
+    started = true;
+    worker.onProgress = (p) => {
+      if (gen !== generation) return;
+      progress.value = p.bytes;
+      progressText.textContent = `${megabytes(p.bytes)} of ${megabytes(file.size)}, ${p.rows.toLocaleString("en")} rows`;
+    };
+    progress.max = Math.max(1, file.size);
+    progress.value = 0;
+    active = worker;
+    cancelButton.hidden = false;
+    try {
+      const first = await worker.call("read", { file });
+      return { worker, first };
+    } catch (e) {
+      worker.terminate();
+      throw e;
+    } finally {
+      if (active === worker) active = null;
+      if (gen === generation) cancelButton.hidden = true;
+      section.dataset.readMs = (performance.now() - t0).toFixed(0);
+    }
+  }
+
+  /** The worker with the file's table (read again after a cancelled analysis). */
+  async function table() {
+    if (!session) throw new Error("no file read yet");
+    if (session.worker) return session.worker;
+    const gen = generation;
+    const s = session;
+    progressText.textContent = `Reading ${fileName} again…`;
+    const { worker } = await readInWorker(s.file, gen, performance.now());
+    if (gen !== generation || session !== s) {
+      worker.terminate();
+      throw Object.assign(new Error("cancelled"), { key: "cancelled" });
+    }
+    const list = readDistances();
+    if (list) await worker.call("set_distances", { distances: list });
+    await worker.call("set_data_units", { quantity: quantitySelect.value, convention: info && info.kind === "spectra" ? conventionSelect.value : "one-sided-hz" });
+    await worker.call("set_kind", { kind: s.kind });
+    s.worker = worker;
+    progressText.textContent = `Read ${megabytes(s.file.size)} again.`;
+    return worker;
+  }
+
+  /** A call to the measured-data worker. */
+  async function call(method, args) {
+    return (await table()).call(method, args);
+  }
+
   function forget() {
-    if (measured) measured.free();
-    measured = null;
+    if (session && session.worker) session.worker.terminate();
+    session = null;
     info = null;
     analysis = null;
     fitted = null;
@@ -155,6 +234,8 @@ export function setupMeasured(wasm, page) {
 
   async function load(file) {
     const gen = ++generation;
+    if (active) active.terminate("another file");
+    active = null;
     forget();
     delete section.dataset.loadedAt;
     delete section.dataset.analysisMs;
@@ -162,39 +243,11 @@ export function setupMeasured(wasm, page) {
     fileName = file.name;
     setState("loading");
     const t0 = performance.now();
-    progress.max = Math.max(1, file.size);
-    progress.value = 0;
     progressText.textContent = `Reading ${file.name}…`;
-    cancelButton.hidden = false;
-    const reader = new wasm.MeasuredReader();
-    let m = null;
+    let read;
     try {
-      let offset = 0;
-      let next = file.size > 0 ? file.slice(0, CHUNK).arrayBuffer() : null;
-      while (offset < file.size) {
-        const buf = await next;
-        if (gen !== generation) return;
-        const end = offset + buf.byteLength;
-        next = end < file.size ? file.slice(end, end + CHUNK).arrayBuffer() : null; // read ahead
-        const p = reader.push(new Uint8Array(buf));
-        offset = end;
-        progress.value = offset;
-        progressText.textContent = `${megabytes(offset)} of ${megabytes(file.size)}, ${p.rows.toLocaleString("en")} rows`;
-        await yieldToBrowser();
-        if (gen !== generation) return;
-      }
-      m = reader.finish();
-      const kind = kindSelect.value === "auto" ? m.guessed_kind() : kindSelect.value;
-      try {
-        m.set_distances(m.info().suggested_distances);
-      } catch {
-        // a number in a name outside the model's distance range: the boxes stay empty
-      }
-      measured = m;
-      m = null;
-      setKind(kind);
+      read = await readInWorker(file, gen, t0);
     } catch (e) {
-      if (m) m.free();
       if (gen !== generation) return;
       forget();
       setState("error");
@@ -202,10 +255,21 @@ export function setupMeasured(wasm, page) {
       showError(`Could not read “${file.name}”: ${describe(e)}`);
       progressText.textContent = "Not read.";
       return;
-    } finally {
-      reader.free();
-      if (gen === generation) cancelButton.hidden = true;
     }
+    if (gen !== generation) {
+      read.worker.terminate();
+      return;
+    }
+    const first = read.first;
+    const kind = kindSelect.value === "auto" ? first.guessed_kind : kindSelect.value;
+    try {
+      await read.worker.call("set_distances", { distances: first.suggested_distances });
+    } catch {
+      // a number in a name outside the model's distance range: the boxes stay empty
+    }
+    session = { worker: read.worker, file, kind };
+    await setKind(kind);
+    if (gen !== generation) return;
     const ms = performance.now() - t0;
     section.dataset.loadMs = ms.toFixed(0);
     section.dataset.loadedAt = String(performance.now());
@@ -215,42 +279,40 @@ export function setupMeasured(wasm, page) {
   }
 
   /** Read the table as `kind`; errors (e.g. a time that does not increase) are shown. */
-  function setKind(kind) {
+  async function setKind(kind) {
     analysis = null;
     fitted = null;
-    try {
-      info = measured.set_kind(kind);
-      showError(null);
-    } catch (e) {
-      info = measured.info();
-      showError(`“${fileName}” cannot be read as ${kind}: ${describe(e)}. Choose what the file holds, or fix the file.`);
-    }
-    applyUnits();
+    if (session) session.kind = kind;
+    const r = await call("set_kind", { kind });
+    info = r.info;
+    if (r.error) showError(`“${fileName}” cannot be read as ${kind}: ${describe(r.error)}. Choose what the file holds, or fix the file.`);
+    else showError(null);
+    await applyUnits();
     if (info.kind === "records" && !segmentEdited) settingInputs.segment.value = String(Math.min(limits.welch_segment, info.rows));
     buildChannels();
     setState(info.kind ? "loaded" : "error");
     body.hidden = false;
   }
 
-  kindSelect.addEventListener("change", () => {
-    if (!measured) return;
-    setKind(kindSelect.value === "auto" ? measured.guessed_kind() : kindSelect.value);
+  kindSelect.addEventListener("change", async () => {
+    if (!session || !info) return;
+    await setKind(kindSelect.value === "auto" ? info.guessed_kind : kindSelect.value);
     refresh();
   });
 
-  function applyUnits() {
+  async function applyUnits() {
     const isSpectra = info && info.kind === "spectra";
     conventionRow.hidden = !isSpectra;
     try {
-      measured.set_data_units(quantitySelect.value, isSpectra ? conventionSelect.value : "one-sided-hz");
+      await call("set_data_units", { quantity: quantitySelect.value, convention: isSpectra ? conventionSelect.value : "one-sided-hz" });
     } catch (e) {
       showError(describe(e));
     }
   }
   for (const s of [quantitySelect, conventionSelect]) {
-    s.addEventListener("change", () => {
-      if (!measured) return;
-      applyUnits();
+    s.addEventListener("change", async () => {
+      if (!session) return;
+      await applyUnits();
       refresh();
     });
   }
@@ -318,22 +380,21 @@ export function setupMeasured(wasm, page) {
   /** Run `fn` once typing pauses; until then the panel's results are out of date. */
   function later(fn) {
     clearTimeout(debounce);
-    if (measured && info && info.kind) setState("pending");
+    if (session && info && info.kind) setState("pending");
     debounce = setTimeout(fn, 300);
   }
 
   function onDistances() {
-    later(() => {
+    later(async () => {
       const list = readDistances();
-      if (!measured) return;
+      if (!session) return;
       if (!list) {
         setState("loaded"); // a box is bad: its message is shown; the results are out of date
         summary.textContent = "Not analysed: check the distances.";
         return;
       }
       try {
-        measured.set_distances(list);
-        info = measured.info();
+        info = await call("set_distances", { distances: list });
       } catch (e) {
         showError(describe(e));
         return;
@@ -377,7 +438,7 @@ export function setupMeasured(wasm, page) {
   let refreshing = false;
   let again = null; // a refresh asked for while one runs
   async function refresh({ force = false } = {}) {
-    if (!measured || !info || !info.kind) return;
+    if (!session || !info || !info.kind) return;
     if (refreshing) {
       again = { force: force || (again && again.force) };
       return;
@@ -415,8 +476,8 @@ export function setupMeasured(wasm, page) {
     const withDistance = info.distances.filter((d) => d !== null && d !== undefined).length;
     let state = "loaded";
     if (isRecords) {
-      drawCanvas(recordsCanvas, 60 * info.columns.length + 40, (c, dpr) => measured.draw_records(c, dpr));
       plotsWidth = plots.getBoundingClientRect().width; // drawn at this width: no redraw on resize
+      await drawCanvas(recordsCanvas, 60 * info.columns.length + 40, "draw_records");
       recordsCanvas.setAttribute(
         "aria-label",
         `Records of ${info.columns.join(", ")} (${prettyUnit(unitOf(quantitySelect.value))}): ${fmt(info.duration_s)} s at ${fmt(info.sample_rate_hz)} Hz`,
@@ -435,26 +496,38 @@ export function setupMeasured(wasm, page) {
       } else if (withDistance === 0) {
         summary.textContent = "Give the stations their distances from the road to analyse the records.";
       } else if (samples > AUTO_ANALYSE_SAMPLES && !force) {
-        summary.textContent = `${info.rows.toLocaleString("en")} samples per station: press “Analyse” to compute (the page pauses while it runs).`;
+        summary.textContent = `${info.rows.toLocaleString("en")} samples per station: press “Analyse” to compute (it runs in the background; Cancel stops it).`;
         analyseButton.classList.add("attention");
       } else {
         summary.textContent = "Analysing…";
         setState("analysing");
         const gen = generation;
-        await nextFrame();
-        if (gen !== generation || !measured) return; // another file came meanwhile
-        const t0 = performance.now();
+        let worker;
         try {
-          analysis = measured.analyze(settings);
+          worker = await table();
+        } catch {
+          return; // cancelled while the file was read again
+        }
+        if (gen !== generation || !session) return; // another file came meanwhile
+        const t0 = performance.now();
+        active = worker;
+        cancelButton.hidden = false;
+        try {
+          analysis = await worker.call("analyze", { settings });
+          if (gen !== generation) return;
           section.dataset.analysisMs = (performance.now() - t0).toFixed(0);
           analyseButton.classList.remove("attention");
-          showAnalysis();
+          await showAnalysis();
           state = "analysed";
         } catch (e) {
+          if (gen !== generation) return; // cancelled, or another file
           analysis = null;
           settingsError.textContent = `Not analysed: ${describe(e)}`;
           settingsError.hidden = false;
           summary.textContent = "Not analysed.";
+        } finally {
+          if (active === worker) active = null;
+          if (gen === generation) cancelButton.hidden = true;
         }
       }
     } else {
@@ -463,11 +536,11 @@ export function setupMeasured(wasm, page) {
         : "Give the columns their distances from the road to overlay them and fit.";
       state = "analysed";
     }
-    updateOverlay();
+    await updateOverlay();
     setState(state);
   }
 
-  function showAnalysis() {
+  async function showAnalysis() {
     const a = analysis;
     const unit = prettyUnit(a.unit);
     for (const td of channelsBody.querySelectorAll("td.rms")) td.textContent = "left out (no distance)";
@@ -510,13 +583,13 @@ export function setupMeasured(wasm, page) {
     const hasPairs = a.pairs.length > 0;
     corrFigure.hidden = !hasPairs;
     cohFigure.hidden = !hasPairs;
-    if (hasPairs) drawPairs();
+    if (hasPairs) await drawPairs();
   }
 
-  function drawPairs() {
+  async function drawPairs() {
     if (!analysis || analysis.pairs.length === 0) return;
-    drawCanvas(corrCanvas, 240, (c, dpr) => measured.draw_correlation(c, dpr));
-    drawCanvas(cohCanvas, 240, (c, dpr) => measured.draw_coherence(c, dpr));
+    await drawCanvas(corrCanvas, 240, "draw_correlation");
+    await drawCanvas(cohCanvas, 240, "draw_coherence");
     corrCanvas.setAttribute(
       "aria-label",
       `Cross-correlation against lag: ${analysis.pairs.map((p) => `${p.from} to ${p.to} peaks at τ = ${fmt(p.lag_s)} s`).join("; ")}`,
@@ -527,24 +600,26 @@ export function setupMeasured(wasm, page) {
     );
   }
 
-  /** Size a canvas to its CSS width at device resolution, then draw on it. */
-  function drawCanvas(canvas, cssHeight, draw) {
+  /** Have the worker draw `method` at the canvas's CSS width (device resolution), then show it. */
+  async function drawCanvas(canvas, cssHeight, method) {
     const dpr = pixelRatio(limits);
     canvas.style.height = `${cssHeight}px`;
     const rect = canvas.getBoundingClientRect();
-    canvas.width = Math.max(1, Math.round(rect.width * dpr));
-    canvas.height = Math.max(1, Math.round(cssHeight * dpr));
+    const size = [Math.max(1, Math.round(rect.width * dpr)), Math.max(1, Math.round(cssHeight * dpr))];
     try {
-      draw(canvas, dpr);
+      blit(canvas, await call(method, { size, dpr }));
     } catch (e) {
+      if (e && e.key === "cancelled") return;
       settingsError.textContent = `Not drawn: ${describe(e)}`;
       settingsError.hidden = false;
     }
   }
 
-  function updateOverlay() {
-    if (measured && overlayBox.checked) page.explorer.set_measured(measured);
-    else page.explorer.clear_measured();
+  async function updateOverlay() {
+    if (session && overlayBox.checked) {
+      const stations = await call("overlay_stations").catch(() => []);
+      page.explorer.set_measured(stations);
+    } else page.explorer.clear_measured();
     redraw();
   }
 
@@ -553,32 +628,34 @@ export function setupMeasured(wasm, page) {
     // Not drawn yet (the analysis draws), or only the heights changed: nothing to do.
     if (plotsWidth === 0 || w === plotsWidth) return;
     plotsWidth = w;
-    if (!measured || !info || info.kind !== "records" || body.hidden) return;
-    drawCanvas(recordsCanvas, 60 * info.columns.length + 40, (c, dpr) => measured.draw_records(c, dpr));
-    drawPairs();
+    if (!session || !info || info.kind !== "records" || body.hidden) return;
+    drawCanvas(recordsCanvas, 60 * info.columns.length + 40, "draw_records").then(drawPairs);
   }).observe(plots);
 
   // ---- fit ------------------------------------------------------------------------------
   fitButton.addEventListener("click", async () => {
-    if (!measured) return;
+    if (!session) return;
     fitResult.replaceChildren(el("p", {}, "Fitting…"));
     useButton.disabled = true;
     fitted = null;
     const gen = generation;
-    await nextFrame();
-    if (gen !== generation || !measured) return;
     let r;
     try {
       const s = readSettings();
-      r = measured.fit(params(), {
-        spreading: spreadingSelect.value,
-        f_lo_hz: s.band_lo_hz,
-        f_hi_hz: s.band_hi_hz,
+      r = await call("fit", {
+        params: params(),
+        options: {
+          spreading: spreadingSelect.value,
+          f_lo_hz: s.band_lo_hz,
+          f_hi_hz: s.band_hi_hz,
+        },
       });
     } catch (e) {
+      if (gen !== generation) return;
       fitResult.replaceChildren(el("p", { class: "error" }, `Not fitted: ${describe(e)}`));
       return;
     }
+    if (gen !== generation || !session) return;
     const dl = el("dl", { class: "fit" });
     fitted = {};
     for (const est of r.estimates) {
@@ -617,4 +694,6 @@ export function setupMeasured(wasm, page) {
       el("p", { class: "fit-note" }, `The model now uses ${Object.entries(values).map(([k, v]) => `${k} = ${v}`).join(", ")}.`),
     );
   });
+
+  return { loaded: () => started };
 }

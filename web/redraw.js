@@ -1,7 +1,7 @@
 // groundvib explorer: the redraw scheduler. It follows the page model: a change of what the
-// curve depends on asks for one redraw in the next animation frame, which computes through
-// the backend (web/backend.js), draws, and records the drawing in the model (model.show);
-// the views follow "shown". A refused value (the binding's Error names it by `key`) goes back
+// curve depends on asks for a redraw, computed through the backend (web/backend.js: in the
+// pool of workers), drawn when it arrives, and recorded in the model (model.show); the views
+// follow "shown". A refused value (the binding's Error names it by `key`) goes back
 // to its last drawn value, and the refusal is told to the views.
 import { ROLLBACK } from "./model.js";
 
@@ -41,51 +41,95 @@ export function rollback(error, state, shown, railDefaults) {
 }
 
 /**
- * Start the scheduler. `model`: the page model; `backend`: {compute, draw};
- * `prepare()`: size the plot's canvases, returns the device pixel ratio to draw at;
+ * Start the scheduler. `model`: the page model; `backend`: {compute, draw} (web/backend.js);
+ * `prepare()`: size the plot's canvases, returns the device pixel ratio to draw at (called
+ * when a result is drawn); `ratio()`: that ratio without sizing (when a computation starts);
  * `points()`: the frequencies to compute (fewer while a slider is dragged);
- * `railDefaults`: the railway's defaults. Returns {request() (one redraw in the next
- * frame), onRefused(fn) (fn({error, at, rolledBack}) when a state was refused)}.
+ * `railDefaults`: the railway's defaults. Returns {request() (a redraw of the newest state),
+ * onRefused(fn) (fn({error, at, rolledBack}) when a state was refused), idle() (a promise:
+ * nothing asked for is left to draw), stats() ({requests, computed, drawn})}.
+ *
+ * One computation at a time: a change while one runs is held back, and further changes
+ * only replace what is held (a newer request supersedes the older ones, which are dropped
+ * without being computed); when the running one is drawn, the newest state is computed. So
+ * no queue builds up while a slider is dragged, and each worker computes at most the newest
+ * request. The computation starts at the change itself (not at the next animation frame);
+ * the curve is drawn when it arrives.
+ *
+ * The `redraw` performance measure of a drawing runs from the first change it shows that was
+ * not drawn yet (a mark at the input) to the end of drawing the main plot, wherever the
+ * computing ran: the e2e tests and scripts/bench-page.mjs read it.
  */
-export function createRedraw({ model, backend, prepare, points, railDefaults }) {
-  let frameRequested = false;
-  let latest = 0; // the newest request; older results are dropped
+export function createRedraw({ model, backend, prepare, ratio = prepare, points, railDefaults }) {
+  let running = false;
+  let pending = false; // a change not computed yet
+  let scheduled = false;
+  let firstChange = null; // time of the first change not yet dispatched
+  let latest = 0;
   const refusals = new Set();
+  const counts = { requests: 0, computed: 0, drawn: 0 };
+  let waiters = [];
 
   function request() {
-    if (frameRequested) return;
-    frameRequested = true;
-    requestAnimationFrame(frame);
+    counts.requests++;
+    if (firstChange === null) firstChange = performance.now();
+    pending = true;
+    // Changes made in one task (a reset, a link, a preset) are computed together.
+    if (!running && !scheduled) {
+      scheduled = true;
+      queueMicrotask(start);
+    }
   }
 
-  function frame() {
-    frameRequested = false;
-    const dpr = prepare();
+  function start() {
+    scheduled = false;
+    if (!pending || running) return;
+    pending = false;
+    running = true;
+    counts.computed++;
     const id = ++latest;
-    const mark = `redraw-start-${id}`;
-    performance.mark(mark);
+    const mark = `redraw-input-${id}`;
+    performance.mark(mark, { startTime: firstChange ?? performance.now() });
+    firstChange = null;
     const state = model.get();
-    backend.compute({ state, points: points(), dpr }).then(
-      (result) => {
-        if (id === latest) drawn(result, state, mark);
+    const dpr = ratio();
+    let job;
+    try {
+      job = backend.compute({ state, points: points(), dpr });
+    } catch (e) {
+      job = Promise.reject(e);
+    }
+    job
+      .then(
+        (result) => drawn(result, state, mark),
+        (error) => refused(error, state),
+      )
+      .finally(() => {
         performance.clearMarks(mark);
-      },
-      (error) => {
-        if (id === latest) refused(error, state);
-        performance.clearMarks(mark);
-      },
-    );
+        running = false;
+        if (pending) start();
+        else if (!scheduled) wake();
+      });
   }
 
   function drawn(result, state, mark) {
+    let summary;
+    try {
+      summary = backend.draw(result, { dpr: prepare() });
+    } catch (e) {
+      refused(e, state); // e.g. a canvas that cannot be drawn on: said, nothing rolled back
+      return;
+    }
+    counts.drawn++;
+    // From the input to the end of drawing the main plot: read by the e2e tests and the bench.
+    const ms = performance.measure("redraw", mark).duration;
     let drawError = null;
     try {
-      backend.draw(result);
+      backend.layers(result, summary);
     } catch (e) {
       drawError = e;
     }
-    const ms = performance.measure("redraw", mark).duration; // compute + draw, read by the e2e tests
-    model.show({ state, summary: result.summary, ms, drawError });
+    model.show({ state, summary, ms, drawError });
   }
 
   function refused(error, state) {
@@ -93,6 +137,12 @@ export function createRedraw({ model, backend, prepare, points, railDefaults }) 
     const rolledBack = Object.keys(patch).length > 0;
     for (const fn of refusals) fn({ error, at, rolledBack });
     if (rolledBack) model.set(patch, { source: ROLLBACK });
+  }
+
+  function wake() {
+    const w = waiters;
+    waiters = [];
+    for (const r of w) r();
   }
 
   model.onChange(({ changed }) => {
@@ -105,5 +155,13 @@ export function createRedraw({ model, backend, prepare, points, railDefaults }) 
       refusals.add(fn);
       return () => refusals.delete(fn);
     },
+    /** Resolves when nothing asked for is left to compute or draw. */
+    idle() {
+      if (!running && !pending && !scheduled) return Promise.resolve();
+      return new Promise((r) => waiters.push(r));
+    },
+    /** Whether a computation runs or a change waits to be computed. */
+    busy: () => running || pending || scheduled,
+    stats: () => ({ ...counts }),
   };
 }

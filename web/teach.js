@@ -1,8 +1,13 @@
 // groundvib explorer: the teaching and what-if panels (DOM wiring only; the physics and the
-// plots are in the wasm module). Each open panel is redrawn in the main redraw's animation
-// frame, inside its performance.measure span; closed panels compute nothing. The picked
-// frequency, the pins and the receivers are the page model's.
+// plots are in the wasm modules). The panels' plots are computed and drawn in their own
+// worker (web/teach-worker.js, the groundvib-teach module, started when a panel is first
+// opened), which hands back ImageBitmaps: after each drawing of the main plot the open
+// panels are asked for (only the newest state: a request made while one runs replaces the
+// one held back), and each is shown when it comes. Closed panels compute nothing. The
+// picked frequency, the pins and the receivers are the page model's.
 import { download } from "./share.js";
+import { startWorker } from "./worker-rpc.js";
+import { encodeWav } from "./wav.js";
 import { boxText, fmt, prettyUnit } from "./format.js";
 import { RESET } from "./model.js";
 import { numberBox } from "./commit.js";
@@ -24,8 +29,8 @@ const observer = new ResizeObserver((entries) => {
   onResize();
 });
 
-/** Size a canvas to its CSS box at device resolution; false when it has no box. */
-function fit(canvas) {
+/** The pixel size [w, h] of a canvas's CSS box at device resolution; null when it has no box. */
+function sizeOf(canvas) {
   let box = boxes.get(canvas);
   if (!box) {
     // First use: measure once, then let the observer keep the size.
@@ -35,14 +40,50 @@ function fit(canvas) {
     observer.observe(canvas);
   }
   const dpr = window.devicePixelRatio || 1;
-  if (box[0] < 2 || box[1] < 2) return false;
-  const w = Math.round(box[0] * dpr);
-  const h = Math.round(box[1] * dpr);
-  if (canvas.width !== w || canvas.height !== h) {
-    canvas.width = w;
-    canvas.height = h;
+  if (box[0] < 2 || box[1] < 2) return null;
+  return [Math.round(box[0] * dpr), Math.round(box[1] * dpr)];
+}
+
+/** Show a worker's drawing on `canvas` (sized to the bitmap); the bitmap is released. */
+function blit(canvas, bitmap) {
+  if (canvas.width !== bitmap.width || canvas.height !== bitmap.height) {
+    canvas.width = bitmap.width;
+    canvas.height = bitmap.height;
   }
-  return true;
+  canvas.getContext("2d").drawImage(bitmap, 0, 0);
+  bitmap.close();
+}
+
+/**
+ * Run `fn(args)` (async) at most once at a time: a request while one runs is held back, and
+ * a newer request replaces the held one. `settled()` is called when nothing is left. Returns
+ * {request(args), busy()}.
+ */
+function newestOnly(fn, settled = () => {}) {
+  let running = false;
+  let held = null;
+  async function run() {
+    if (running || !held) return;
+    const args = held.args;
+    held = null;
+    running = true;
+    try {
+      await fn(args);
+    } catch (e) {
+      console.error(e);
+    } finally {
+      running = false;
+      if (held) run();
+      else settled();
+    }
+  }
+  return {
+    request(args) {
+      held = { args };
+      run();
+    },
+    busy: () => running || held !== null,
+  };
 }
 
 function show(el, message) {
@@ -52,14 +93,25 @@ function show(el, message) {
 
 /**
  * Wire the panels. `ctx`: {explorer, model, redraw (the scheduler: request()), defaults (the
- * parameters' defaults), words (web/words.js)}. Returns {draw()}: redraw the open panels from
- * the explorer's last update (a layer of the backend's draw, inside the main redraw).
+ * parameters' defaults), words (web/words.js)}. Returns {draw(drawing), busy(), idle()}:
+ * draw({state, options}) asks for the open panels of a drawing of the main plot (a layer of
+ * the backend's draw); idle() resolves when no panel is being drawn or waiting to be.
  */
 export function setupTeach(wasm, ctx) {
   const { explorer, model } = ctx;
   const limits = wasm.limits(); // the chain's stages, the most pins
   const redraw = () => ctx.redraw.request();
   const $ = (id) => document.getElementById(id);
+
+  // ---- the panels' worker, started when a panel is first opened ---------------------------
+  let worker = null;
+  const teachWorker = () => {
+    if (!worker) worker = startWorker(new URL("./teach-worker.js", import.meta.url));
+    return worker;
+  };
+  let last = null; // the state of the last drawing of the main plot: {params, options, frequency_hz, psd}
+  const drawnState = () => last;
+  let synthBusy = 0;
 
   // ---- the chain ------------------------------------------------------------------------
   const chain = $("chain");
@@ -86,24 +138,27 @@ export function setupTeach(wasm, ctx) {
     if (p) model.set({ pick: Number(p.frequency_hz.toPrecision(4)) });
   });
 
-  /** Draw the chain panel; returns the DOM updates to apply once every canvas is drawn. */
-  function drawChain() {
-    if (!stageCanvases.every(fit) || !fit(integrandCanvas)) return () => {};
-    const info = explorer.draw_chain(stageCanvases, picked());
-    let r = null;
-    let error = null;
-    try {
-      r = explorer.draw_integrand(integrandCanvas, picked());
-    } catch (e) {
-      error = e.message;
-    }
+  /** What the chain panel asks its worker for (null when its canvases have no box). */
+  function chainRequest() {
+    const sizes = stageCanvases.map(sizeOf);
+    const integrand = sizeOf(integrandCanvas);
+    if (sizes.some((x) => !x) || !integrand) return null;
+    return { sizes, integrand, picked: picked() };
+  }
+
+  /** Show the chain's drawings; returns the DOM updates to apply once every canvas is shown. */
+  function showChain(r) {
+    if (!r.chain) return () => {};
+    if (r.chain.bitmaps) r.chain.bitmaps.forEach((bm, i) => blit(stageCanvases[i], bm));
+    if (r.integrand && r.integrand.bitmap) blit(integrandCanvas, r.integrand.bitmap);
     return () => {
-      info.stages.forEach((st, i) => stageCanvases[i].setAttribute("aria-label", st.aria));
-      if (r) {
-        integrandCanvas.setAttribute("aria-label", r.aria);
-        if (doppler.textContent !== r.sentence) doppler.textContent = r.sentence;
+      if (r.chain.info) r.chain.info.stages.forEach((st, i) => stageCanvases[i].setAttribute("aria-label", st.aria));
+      const ig = r.integrand;
+      if (ig && ig.info) {
+        integrandCanvas.setAttribute("aria-label", ig.info.aria);
+        if (doppler.textContent !== ig.info.sentence) doppler.textContent = ig.info.sentence;
       }
-      if (error) pickBox.refused(ctx.words.plain({ message: error }));
+      if (ig && ig.error) pickBox.refused(ctx.words.plain({ message: ig.error }));
     };
   }
 
@@ -145,7 +200,7 @@ export function setupTeach(wasm, ctx) {
       label.append(c.label, source);
       li.append(box, " ", label);
       ul.appendChild(li);
-      box.addEventListener("change", redraw);
+      box.addEventListener("change", requestPanels);
       critChecks.push(box);
     }
     critHost.append(heading, ul);
@@ -154,12 +209,19 @@ export function setupTeach(wasm, ctx) {
   const bandTotal = $("bands-total");
   const critResult = $("criteria-result");
 
-  /** Draw the bands panel; returns the DOM updates to apply once every canvas is drawn. */
-  function drawBands() {
-    if (!fit(bandAcc) || !fit(bandVel)) return () => {};
-    const ids = critChecks.filter((b) => b.checked).map((b) => b.value);
-    const b = explorer.draw_bands(bandAcc, bandVel, ids);
-    return () => applyBands(b);
+  /** What the bands panel asks its worker for (null when its canvases have no box). */
+  function bandsRequest() {
+    const sizes = [sizeOf(bandAcc), sizeOf(bandVel)];
+    if (!sizes[0] || !sizes[1]) return null;
+    return { sizes, criteria: critChecks.filter((b) => b.checked).map((b) => b.value) };
+  }
+
+  /** Show the bands' drawings; returns the DOM updates to apply once every canvas is shown. */
+  function showBands(r) {
+    if (!r.bands || !r.bands.bitmaps) return () => {};
+    blit(bandAcc, r.bands.bitmaps[0]);
+    blit(bandVel, r.bands.bitmaps[1]);
+    return () => applyBands(r.bands.info);
   }
 
   function applyBands(b) {
@@ -290,28 +352,44 @@ export function setupTeach(wasm, ctx) {
       },
     });
   }
-  $("synth-generate").addEventListener("click", () => {
+  /** Track a user action in the worker (for idle()); returns its promise. */
+  function action(promise) {
+    synthBusy++;
+    return promise.finally(() => {
+      synthBusy--;
+      wakeIfIdle();
+    });
+  }
+  $("synth-generate").addEventListener("click", async () => {
     const { seed, duration, rate } = synth;
-    fit(synthCanvas);
+    const state = drawnState();
+    if (!state) {
+      show(synthError, "no curve yet");
+      return;
+    }
+    const size = sizeOf(synthCanvas) || [synthCanvas.width || 300, synthCanvas.height || 150];
     performance.mark("synth-start");
     let r;
     try {
-      r = explorer.synthesize(seed, duration, rate, synthCanvas);
+      r = await action(teachWorker().call("synthesize", { state, seed, duration, rate, size }));
     } catch (e) {
       show(synthError, ctx.words.plain(e));
       return;
     }
+    blit(synthCanvas, r.bitmap);
     performance.measure("synth", "synth-start");
     show(synthError, null);
-    lastSynth = r;
+    const info = r.info;
+    lastSynth = info;
+    explorer.set_record(r.welch.frequency_hz, r.welch.psd, r.welch.quantity, r.welch.seed);
     explorer.set_record_overlay(synthOverlay.checked);
-    synthCanvas.setAttribute("aria-label", r.aria);
-    const unit = prettyUnit(r.unit);
+    synthCanvas.setAttribute("aria-label", info.aria);
+    const unit = prettyUnit(info.unit);
     synthStatus.textContent =
-      `${r.samples} samples at ${fmt(r.sample_rate_hz)} Hz (${fmt(r.duration_s)} s), seed ${r.seed}: RMS ${fmt(r.rms)} ${unit}; ` +
-      `the curve gives ${fmt(r.expected_rms)} ${unit}` +
-      (r.cut ? ` (up to the Nyquist frequency ${fmt(r.nyquist_hz)} Hz; the curve above it is left out)` : "") +
-      `. Welch PSD: Hann, ${r.welch_segment}-sample segments, ${r.welch_averages} averages.`;
+      `${info.samples} samples at ${fmt(info.sample_rate_hz)} Hz (${fmt(info.duration_s)} s), seed ${info.seed}: RMS ${fmt(info.rms)} ${unit}; ` +
+      `the curve gives ${fmt(info.expected_rms)} ${unit}` +
+      (info.cut ? ` (up to the Nyquist frequency ${fmt(info.nyquist_hz)} Hz; the curve above it is left out)` : "") +
+      `. Welch PSD: Hann, ${info.welch_segment}-sample segments, ${info.welch_averages} averages.`;
     csvButton.disabled = false;
     wavButton.disabled = false;
     $("synth-wav-note").textContent = "";
@@ -321,20 +399,21 @@ export function setupTeach(wasm, ctx) {
     explorer.set_record_overlay(synthOverlay.checked);
     redraw();
   });
-  csvButton.addEventListener("click", () => {
-    const text = explorer.record_csv();
+  csvButton.addEventListener("click", async () => {
+    const text = await action(teachWorker().call("csv"));
     if (text == null) return;
     download(new Blob([text], { type: "text/csv" }), `groundvib-record-seed${lastSynth.seed}.csv`);
   });
-  wavButton.addEventListener("click", () => {
+  wavButton.addEventListener("click", async () => {
     let w;
     try {
-      w = explorer.record_wav();
+      const rec = await action(teachWorker().call("samples"));
+      if (!rec) return;
+      w = encodeWav(rec.samples, rec.sample_rate_hz);
     } catch (e) {
       show(synthError, e.message);
       return;
     }
-    if (!w) return;
     const unit = prettyUnit(lastSynth.unit);
     $("synth-wav-note").textContent =
       `WAV (mono, 32-bit float, ${Math.round(lastSynth.sample_rate_hz)} Hz): a sample value w stands for w × ${w.scale.toExponential(4)} ${unit} (peak at 0.5, −6 dBFS).`;
@@ -367,44 +446,82 @@ export function setupTeach(wasm, ctx) {
   });
 
   // ---- band RMS against distance ----------------------------------------------------------
-  // 14 curves of 48 frequencies: too much for every animation frame while a slider is dragged,
-  // so the plot follows once the sliders pause.
+  // 14 curves of 48 frequencies (in the worker): drawn once the sliders pause, not for every
+  // step.
   const DISTANCE_PAUSE_MS = 120;
   const distance = $("distance");
   const distanceCanvas = $("distance-plot");
   const distanceText = $("distance-text");
   let distanceTimer = 0;
-  function drawDistance() {
-    distanceTimer = 0;
-    if (!distance.open || !fit(distanceCanvas)) return;
+  const distanceDraws = newestOnly(async (state) => {
+    const size = sizeOf(distanceCanvas);
+    if (!distance.open || !size) return;
     performance.mark("distance-start");
     try {
-      const r = explorer.draw_distance(distanceCanvas);
-      performance.measure("distance", "distance-start");
-      distanceCanvas.setAttribute("aria-label", r.aria);
-      distanceText.textContent = r.aria;
+      const r = await teachWorker().call("distance", { state, size });
+      blit(distanceCanvas, r.bitmap);
+      performance.measure("distance", "distance-start"); // request to the plot shown
+      distanceCanvas.setAttribute("aria-label", r.info.aria);
+      distanceText.textContent = r.info.aria;
     } catch (e) {
       distanceText.textContent = `Not drawn: ${e && e.message ? e.message : e}`;
     }
-  }
+  }, () => wakeIfIdle());
   function scheduleDistance() {
     clearTimeout(distanceTimer);
-    distanceTimer = setTimeout(drawDistance, DISTANCE_PAUSE_MS);
+    distanceTimer = setTimeout(() => {
+      distanceTimer = 0;
+      const state = drawnState();
+      if (state && distance.open) distanceDraws.request(state);
+      wakeIfIdle();
+    }, DISTANCE_PAUSE_MS);
+  }
+
+  // ---- the chain and the bands: asked for after each drawing ------------------------------
+  const panelDraws = newestOnly(async (state) => {
+    const chainArgs = chain.open ? chainRequest() : null;
+    const bandsArgs = bands.open ? bandsRequest() : null;
+    if (!chainArgs && !bandsArgs) return;
+    const r = await teachWorker().call("panels", { state, chain: chainArgs, bands: bandsArgs });
+    // Every canvas first, then the DOM: no layout is forced between the drawings.
+    const apply = [showChain(r), showBands(r)];
+    for (const f of apply) f();
+    if (r.bands && r.bands.error) critResult.replaceChildren(Object.assign(document.createElement("li"), { textContent: `Not drawn: ${r.bands.error}` }));
+  }, () => wakeIfIdle());
+  function requestPanels() {
+    const state = drawnState();
+    if (state && (chain.open || bands.open)) panelDraws.request(state);
+  }
+
+  for (const d of [chain, bands, distance, $("synth")]) {
+    d.addEventListener("toggle", () => {
+      if (d.open) teachWorker(); // the module loads while the panel opens
+    });
   }
   distance.addEventListener("toggle", () => {
     if (distance.open) scheduleDistance();
   });
-
-  for (const d of [chain, bands]) d.addEventListener("toggle", redraw);
+  for (const d of [chain, bands]) d.addEventListener("toggle", requestPanels);
   // A panel canvas that changes size (window resize, a panel opened) is drawn again.
-  onResize = redraw;
+  onResize = requestPanels;
   pinState();
+
+  let idleWaiters = [];
+  function busy() {
+    return panelDraws.busy() || distanceDraws.busy() || distanceTimer !== 0 || synthBusy > 0;
+  }
+  function wakeIfIdle() {
+    if (busy()) return;
+    const w = idleWaiters;
+    idleWaiters = [];
+    for (const r of w) r();
+  }
 
   // ---- following the model ---------------------------------------------------------------
   model.onChange(({ changed, state, source }) => {
     if (changed.has("pick")) {
       if (source !== pick) pickBox.show(state.pick);
-      if (chain.open) redraw();
+      if (chain.open) requestPanels();
     }
     if (changed.has("receivers") && source !== receiversBox) receivers.show(state.receivers);
     if (changed.has("pins")) pinState();
@@ -412,14 +529,22 @@ export function setupTeach(wasm, ctx) {
   });
 
   return {
-    /** Redraw the open panels from the explorer's last update (inside the main redraw). */
-    draw() {
-      // Every canvas first, then the DOM: no layout is forced between the drawings.
-      const apply = [];
-      if (chain.open) apply.push(drawChain());
-      if (bands.open) apply.push(drawBands());
-      for (const f of apply) f();
+    /** Ask for the open panels of a drawing of the main plot (a layer of the backend's draw). */
+    draw({ state, options }) {
+      const c = explorer.curve();
+      last = {
+        params: state.params,
+        options,
+        frequency_hz: new Float64Array(c.frequency_hz),
+        psd: new Float64Array(c.psd),
+      };
+      requestPanels();
       if (distance.open) scheduleDistance();
+    },
+    busy,
+    /** Resolves when no panel is being drawn or waiting (the distance plot's pause included). */
+    async idle() {
+      while (busy()) await new Promise((r) => idleWaiters.push(r));
     },
   };
 }

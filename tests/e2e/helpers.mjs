@@ -162,9 +162,17 @@ export function distinctColours(page, id) {
   }, id);
 }
 
-/** Two animation frames: a coalesced redraw runs in the first. */
+/**
+ * Two animation frames, then until the page has drawn everything asked for: the curve is
+ * computed in the page's workers and the panels are drawn in theirs, so a drawing may take
+ * longer than a frame (window.groundvibPage.idle(); pages without it, e.g. the JS API's
+ * example, draw on their own thread).
+ */
 export async function settle(page) {
-  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  await page.evaluate(async () => {
+    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+    if (window.groundvibPage) await window.groundvibPage.idle();
+  });
 }
 
 /** Frequencies of the explorer's main curve as last drawn. */

@@ -1,54 +1,65 @@
 //! # groundvib-wasm
 //!
-//! The thin browser binding of the groundvib engine: it holds no physics. It turns a JS object
-//! of the canonical parameter keys into the engine's validated [`Params`] (a bad key or value
-//! reaches JS as a thrown `Error` whose `key` property names the parameter), computes the
-//! ground PSD with the engine, and draws it with `plotters` on a `<canvas>`.
+//! The core browser module of groundvib: the explorer's parameters, its curve and its main
+//! plot. It holds no physics. It turns a JS object of the canonical parameter keys into the
+//! engine's validated [`Params`] (a bad key or value reaches JS as a thrown `Error` whose
+//! `key` property names the parameter), computes the ground PSD with the engine, and draws it
+//! with `plotters` on a `<canvas>`.
 //!
 //! ```js
 //! const ex = new Explorer(document.getElementById("psd-plot"));
-//! const summary = ex.update({ v: 25, a: 60 }, { quantity: "acceleration" });
+//! const summary = ex.update({ v: 25, a: 60 }, { quantity: "acceleration" }); // compute + draw
 //! ```
 //!
-//! Measured data ([`MeasuredReader`], [`Measured`]): the page pushes a file in chunks, reads
-//! it as records or spectra, runs the engine's site analysis and fit on it, and overlays each
-//! station's PSD and the model at the station's distance on the plot
-//! ([`Explorer::set_measured`]).
+//! The page computes off its thread: the same module runs in a pool of Web Workers, each
+//! computing a block of the frequency grid with [`compute_curve`] (no canvas); the page asks
+//! the explorer what to compute ([`Explorer::plan`]: the curve, the pins, the measured
+//! stations' and the receivers' lines) and hands the merged blocks to [`Explorer::show`],
+//! which draws and summarises without computing:
+//!
+//! ```js
+//! const plan = ex.plan(params, options);                     // [{part, id, params, options}]
+//! const results = plan.map((it) => ({ ...it, ...compute_curve(it.params, it.options, 0, it.options.points) }));
+//! const summary = ex.show(params, options, results);
+//! ```
+//!
+//! The teaching panels and the measured data are other modules (`groundvib-teach`,
+//! `groundvib-measured`), loaded when first used, each in its own worker; what they hand the
+//! plot (a station's PSD, a record's Welch PSD) comes back as data
+//! ([`Explorer::set_measured`], [`Explorer::set_record`]).
 
 #![forbid(unsafe_code)]
 
-mod backend;
-mod convert;
+mod compute;
 mod limits;
-mod measured;
-mod measured_plot;
-mod plot;
+mod pins;
 mod receivers;
-mod small;
-mod teach;
-mod whatif;
 
+use groundvib_engine::criteria::{Shape, CRITERIA};
 use groundvib_engine::format::sig4;
 use groundvib_engine::presets::PresetKind;
 use groundvib_engine::railway::{RailField, RailwayConfig, RAILWAY_FIELDS};
-use groundvib_engine::road::TrackClass;
-use groundvib_engine::spectrum::F_MAX_HZ;
-use groundvib_engine::{
-    Convention, Curve, Error, FrequencyGrid, Method, Model, Params, Quantity, Warning,
-};
-use serde::{Deserialize, Serialize};
+use groundvib_engine::road::{IsoClass, TrackClass};
+use groundvib_engine::spectrum::convert_psd;
+use groundvib_engine::{Curve, Model, Params, Warning};
+use groundvib_wasm_shared::convert::{self, options_from_js, to_js_error};
+use groundvib_wasm_shared::measured_options::MeasuredDefaults;
+use groundvib_wasm_shared::overlay::OverlayStation;
+use groundvib_wasm_shared::plot::{self, LegendEntry, Role, Series};
+use groundvib_wasm_shared::small::Dash;
+use groundvib_wasm_shared::Options;
+use serde::Serialize;
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
-use groundvib_engine::spectrum::convert_psd;
-use plot::{LegendEntry, Role};
-use small::Dash;
+use compute::{model_of, Item, Part};
 
-pub use convert::{params_from_js, to_js_error, Failure};
-pub use limits::{limits, DPR_MAX, DPR_MIN, PICK_DEFAULT_HZ, PICK_MAX_HZ};
-pub use measured::{measured_defaults, Measured, MeasuredReader};
-pub use teach::{criteria, road_classes};
-pub use whatif::{MAX_PINS, MAX_RECORD_SAMPLES};
+pub use compute::compute_curve;
+pub use groundvib_wasm_shared::convert::to_js_error as js_error;
+pub use groundvib_wasm_shared::convert::{params_from_js, Failure};
+pub use limits::{limits, DPR_MAX, DPR_MIN, MAX_RECORD_SAMPLES, PICK_DEFAULT_HZ, PICK_MAX_HZ};
+pub use pins::MAX_PINS;
+pub use receivers::MAX_RECEIVERS;
 
 /// Install the panic hook (a panic would still be a bug: no input is meant to reach one).
 #[wasm_bindgen(start)]
@@ -157,49 +168,68 @@ pub fn validate_railway(params: JsValue, railway: JsValue) -> Result<JsValue, Js
     Ok(convert::to_js(&config))
 }
 
-/// Display options of a curve (`options` of [`Explorer::update`] without its `railway`).
-#[derive(Debug, Clone, Copy, Deserialize, Serialize, PartialEq)]
-#[serde(default, deny_unknown_fields, rename_all = "snake_case")]
-pub struct Options {
-    /// `"acceleration" | "velocity" | "displacement"`.
-    pub quantity: Quantity,
-    /// `"one-sided-hz" | "two-sided-rad"`.
-    pub spectrum: Convention,
-    /// Plot the PSD in dB (`10 log10`) instead of on a log axis.
-    pub db: bool,
-    /// Lowest frequency, Hz.
-    pub fmin: f64,
-    /// Highest frequency, Hz.
-    pub fmax: f64,
-    /// Number of log-spaced frequencies.
-    pub points: usize,
-    /// Device pixel ratio (line widths and fonts scale with it).
-    pub dpr: f64,
+/// The default settings of the measured-data analysis and fit (the module that runs them is
+/// loaded with the first file; the page fills its boxes before): `{analysis: {segment,
+/// overlap, window, band_lo_hz, band_hi_hz, rho, f_re, max_lag_s}, fit: {spreading,
+/// absolute, vary, f_lo_hz, f_hi_hz, max_bins}}` (`null` segment: 1024 samples, clamped to
+/// the record; `null` `max_lag_s`: the separation over 30 m/s).
+#[wasm_bindgen]
+pub fn measured_defaults() -> JsValue {
+    convert::to_js(&MeasuredDefaults::default())
 }
 
-impl Options {
-    /// The device pixel ratio in range (the other fields are checked where they are used:
-    /// the frequency axis by the engine's [`FrequencyGrid`]).
-    ///
-    /// # Errors
-    /// [`Error::InvalidOption`] (`options.dpr`) outside [`DPR_MIN`]`..=`[`DPR_MAX`].
-    fn check(&self) -> Result<(), Error> {
-        limits::check_dpr("options.dpr", self.dpr).map(|_| ())
-    }
+#[derive(Serialize)]
+struct CriterionJs {
+    id: &'static str,
+    label: &'static str,
+    vdb: f64,
+    shape: Shape,
+    source: &'static str,
+    group: &'static str,
 }
 
-impl Default for Options {
-    fn default() -> Self {
-        Self {
-            quantity: Quantity::Acceleration,
-            spectrum: Convention::OneSidedHz,
-            db: false,
-            fmin: 0.5,
-            fmax: 100.0,
-            points: 512,
-            dpr: 1.0,
-        }
-    }
+#[derive(Serialize)]
+struct RoadClassJs {
+    letter: String,
+    gd_n0: f64,
+    s_y0: f64,
+}
+
+/// The published criteria the band panel can overlay: `[{id, label, vdb, shape, source,
+/// group}]` (`shape`: `"iso2631" | "flat" | "overall"`). `group` is the heading to list the
+/// entry under, one of three texts in this order: `"Band criteria (FTA 2018 Table 6-8 and
+/// ISO 2631-2)"` (band curves for people in buildings), `"Vibration-sensitive equipment (VC
+/// curves, FTA 2018 Table 6-8)"` and `"Overall levels (FTA 2018 Table 6-3)"`; entries of one
+/// group are consecutive.
+#[wasm_bindgen]
+pub fn criteria() -> JsValue {
+    let list: Vec<CriterionJs> = CRITERIA
+        .iter()
+        .map(|c| CriterionJs {
+            id: c.id,
+            label: c.label,
+            vdb: c.vdb,
+            shape: c.shape,
+            source: c.source,
+            group: c.group,
+        })
+        .collect();
+    convert::to_js(&list)
+}
+
+/// ISO 8608 road classes A–H: `[{letter, gd_n0, s_y0}]` (class-mean `G_d(n0)` in m³ and this
+/// model's `S_y0` in m³/rad, with `n = 2`, `gamma0 = 1`).
+#[wasm_bindgen]
+pub fn road_classes() -> JsValue {
+    let list: Vec<RoadClassJs> = IsoClass::ALL
+        .iter()
+        .map(|c| RoadClassJs {
+            letter: c.letter().to_string(),
+            gd_n0: c.gd_n0(),
+            s_y0: c.s_y0(),
+        })
+        .collect();
+    convert::to_js(&list)
 }
 
 /// What the page shows beside the plot after an update.
@@ -261,9 +291,11 @@ const STATION_POINTS: usize = 128;
 pub struct Explorer {
     canvas: HtmlCanvasElement,
     state: Option<State>,
-    stations: Vec<measured::OverlayStation>,
-    pins: Vec<whatif::Pin>,
-    synth: Option<whatif::Synth>,
+    stations: Vec<OverlayStation>,
+    pins: Vec<pins::Pin>,
+    /// The last pin id given.
+    pin_ids: usize,
+    record: Option<pins::RecordLine>,
     /// Extra receivers' distances, m (`receivers.rs`).
     receivers: Vec<f64>,
 }
@@ -275,7 +307,7 @@ struct State {
     options: Options,
     curve: Curve,
     main_label: String,
-    extra: Vec<plot::Series>,
+    extra: Vec<Series>,
     /// The model's entry, then one per line of `extra`.
     legend: Vec<LegendEntry>,
     frame: Option<plot::Frame>,
@@ -290,6 +322,29 @@ struct OverlayCurveJs<'a> {
     psd: Vec<f64>,
 }
 
+/// The parameters, display options and railway of an `update`, validated.
+struct Input {
+    p: Params,
+    options: Options,
+    railway: Option<RailwayConfig>,
+    model: Model,
+}
+
+impl Input {
+    fn from_js(params: &JsValue, options: &JsValue) -> Result<Self, JsValue> {
+        let p = params_from_js(params)?;
+        let (options, railway) = options_from_js(options).map_err(to_js_error)?;
+        compute::grid_of(&options).map_err(to_js_error)?;
+        let (_, model) = model_of(&p, railway.as_ref(), None).map_err(to_js_error)?;
+        Ok(Self {
+            p,
+            options,
+            railway,
+            model,
+        })
+    }
+}
+
 #[wasm_bindgen]
 impl Explorer {
     /// Bind to a canvas.
@@ -300,29 +355,38 @@ impl Explorer {
             state: None,
             stations: Vec::new(),
             pins: Vec::new(),
-            synth: None,
+            pin_ids: 0,
+            record: None,
             receivers: Vec::new(),
         }
     }
 
-    /// Overlay the stations of `measured` that have a distance (records: as of the last
-    /// analysis) on the plot from the next `update`: each station's PSD, converted to the
-    /// plot's quantity and convention, and the model at the station's distance (dashed).
-    /// Returns the number of stations overlaid.
-    pub fn set_measured(&mut self, measured: &Measured) -> usize {
-        self.stations = measured.overlay_stations();
-        self.stations.len()
+    /// Overlay measured stations on the plot from the next drawing: `stations`, as the
+    /// measured-data module's `Measured.overlay_stations()` gives them (`[{name, column,
+    /// distance_m, frequency_hz, psd, quantity, convention}]`): each station's PSD, converted
+    /// to the plot's quantity and convention, and the model at the station's distance
+    /// (dashed). Returns the number of stations overlaid.
+    ///
+    /// # Errors
+    /// A JS `Error` (key `stations`) for a list that is not of that shape.
+    pub fn set_measured(&mut self, stations: JsValue) -> Result<usize, JsValue> {
+        let list: Vec<OverlayStation> = serde_wasm_bindgen::from_value(stations)
+            .map_err(|e| to_js_error(convert::option_error("stations", e.to_string())))?;
+        self.stations = list;
+        Ok(self.stations.len())
     }
 
-    /// Remove the measured overlay (from the next `update`).
+    /// Remove the measured overlay (from the next drawing).
     pub fn clear_measured(&mut self) {
         self.stations.clear();
     }
 
     /// Validate `params` and `options`, compute the curve (and, with measured stations set,
-    /// the model at each station's distance), draw it; returns the summary (`{unit, rms,
-    /// rms_unit, band_hz, peaks, undamped_hz, warnings, legend: [{label, color, style, role,
-    /// distance_m}], mode, ...}`; `legend` is empty without measured stations).
+    /// the model at each station's distance; the pins' and receivers' curves), draw it;
+    /// returns the summary (`{unit, rms, rms_unit, band_hz, peaks, undamped_hz, warnings,
+    /// legend: [{label, color, style, role, distance_m}], mode, evaluations_per_frequency,
+    /// ...}`; `legend` is empty without extra lines). All on the calling thread: the page
+    /// computes in its workers instead ([`Explorer::plan`], [`Explorer::show`]).
     ///
     /// Railway mode: `options.railway = {track: "fra4", cars: 8, car_m: 25, bogie_m: 19,
     /// axle_m: 2.56, trains_per_hour: 10, wheelset_ratio: 0.2266}` (missing fields take these
@@ -336,72 +400,75 @@ impl Explorer {
     /// A JS `Error` naming the bad key (`key` property; `railway.<field>` for the railway's
     /// fields); the previous curve stays drawn.
     pub fn update(&mut self, params: JsValue, options: JsValue) -> Result<JsValue, JsValue> {
-        let p = params_from_js(&params)?;
-        let (options, railway) = convert::options_from_js(&options).map_err(to_js_error)?;
-        let grid =
-            FrequencyGrid::log_spaced(options.fmin, options.fmax.min(F_MAX_HZ), options.points)
-                .map_err(to_js_error)?;
-        let model = match &railway {
-            Some(r) => Model::railway(&p, &r.build(&p).map_err(to_js_error)?),
-            None => Model::new(&p),
-        };
-        let curve = model.curve(
-            &grid,
-            options.quantity,
-            options.spectrum,
-            Method::ClosedForm,
-        );
-        let mut extra = self.overlay(&p, &model, &curve, &options);
-        self.what_if_lines(&p, railway.as_ref(), &curve, &options, &mut extra);
-        self.receiver_lines(&p, &model, &curve, &options, &mut extra);
-        // With measured stations the model's line is named by its distance; beside pins and
-        // receivers as the current curve.
-        let legend: Vec<LegendEntry> = if extra.is_empty() {
-            Vec::new()
-        } else {
-            let a = p.values().a;
-            let head = if self.stations.is_empty() {
-                current_entry(&p)
-            } else {
-                LegendEntry::model(format!("model at a = {} m", sig4(a)), a)
-            };
-            std::iter::once(head)
-                .chain(extra.iter().map(LegendEntry::of))
-                .collect()
-        };
-        let mut summary = summarize(&p, &model, &curve, &options);
-        summary.legend = legend.clone();
-        if let Some(r) = &railway {
-            summary.mode = Mode::Rail;
-            summary.track_label = Some(r.track.label());
-            summary.line_spacing_hz = Some(p.values().v / r.car_m);
-            summary.headway_m = Some(r.headway_m(p.values().v));
-            summary.train_length_m = Some(r.train_length_m());
-            // a >= u0 is about the road's axle stream; the railway has its own caveats.
-            summary.warnings = p
-                .warnings()
-                .iter()
-                .filter(|w| !matches!(w, Warning::DistanceBelowSpacing { .. }))
-                .map(ToString::to_string)
-                .chain(std::iter::once(RAIL_NOTE.to_owned()))
-                .collect();
+        let input = Input::from_js(&params, &options)?;
+        let items = self.items(&input);
+        let mut computed = Vec::with_capacity(items.len());
+        for item in items {
+            let r = item.request().map_err(to_js_error)?;
+            let c = r.curve();
+            computed.push((item, c));
         }
-        let main_label = legend.first().map_or_else(
-            || format!("model at a = {} m", sig4(p.values().a)),
-            |e| e.label.clone(),
-        );
-        self.state = Some(State {
-            model,
-            railway,
-            options,
-            curve,
-            main_label,
-            extra,
-            legend,
-            frame: None,
-        });
-        self.redraw()?;
-        Ok(convert::to_js(&summary))
+        self.draw_curves(input, computed)
+    }
+
+    /// What a drawing of `params` with `options` (as for [`Explorer::update`]) needs
+    /// computed: `[{part, id, params, options}]`, `part` one of `"main"` (the curve),
+    /// `"pin"` (a pinned curve not computed yet for these options; `id` names the pin),
+    /// `"station"` (the model at a measured station's distance; `id` its index) and
+    /// `"receiver"` (an extra receiver; `id` its index); `params` and `options` are the
+    /// arguments of [`compute_curve`] (`options.points` frequencies).
+    ///
+    /// # Errors
+    /// A JS `Error` naming the bad key, as [`Explorer::update`].
+    pub fn plan(&self, params: JsValue, options: JsValue) -> Result<JsValue, JsValue> {
+        let input = Input::from_js(&params, &options)?;
+        Ok(compute::plan_to_js(&self.items(&input)))
+    }
+
+    /// Draw `params` with `options` (the same as given to [`Explorer::plan`]) from the
+    /// computed curves, without computing: `results`, one per item of the plan, `{part, id,
+    /// psd: Float64Array, evaluations: Uint32Array, converged}` (the blocks of
+    /// [`compute_curve`] merged over the whole grid). Returns the summary of
+    /// [`Explorer::update`]. A result whose item is gone (a pin cleared meanwhile) is left out;
+    /// a pin without a result is drawn from its last curve for these options, if any.
+    ///
+    /// # Errors
+    /// A JS `Error` naming the bad key, or key `results` without the main curve or for a
+    /// result of the wrong length.
+    pub fn show(
+        &mut self,
+        params: JsValue,
+        options: JsValue,
+        results: js_sys::Array,
+    ) -> Result<JsValue, JsValue> {
+        let input = Input::from_js(&params, &options)?;
+        let items = self.all_items(&input);
+        let mut computed = Vec::new();
+        for r in results.iter() {
+            let part = js_sys::Reflect::get(&r, &JsValue::from_str("part"))
+                .ok()
+                .and_then(|v| v.as_string());
+            let id = js_sys::Reflect::get(&r, &JsValue::from_str("id"))
+                .ok()
+                .and_then(|v| v.as_f64())
+                .map(|x| x as usize);
+            let Some(item) = items
+                .iter()
+                .find(|it| part.as_deref() == Some(it.part.name()) && Some(it.id) == id)
+            else {
+                continue;
+            };
+            let (psd, evaluations, converged) = compute::read_result(&r, item.options.points)?;
+            let req = item.request().map_err(to_js_error)?;
+            computed.push((item.clone(), req.assemble(psd, evaluations, converged)));
+        }
+        if !computed.iter().any(|(i, _)| i.part == Part::Main) {
+            return Err(to_js_error(convert::option_error(
+                "results",
+                "no result for the main curve".into(),
+            )));
+        }
+        self.draw_curves(input, computed)
     }
 
     /// Draw the last curve again (after a resize of the canvas).
@@ -430,7 +497,7 @@ impl Explorer {
             .state
             .as_ref()
             .ok_or_else(|| convert::state_error("no curve to draw yet"))?;
-        let dpr = limits::check_dpr("dpr", dpr).map_err(to_js_error)?;
+        let dpr = groundvib_wasm_shared::limits::check_dpr("dpr", dpr).map_err(to_js_error)?;
         let options = Options { dpr, ..s.options };
         plot::draw(canvas, &s.curve, &s.main_label, &s.extra, &options)
             .map(|_| ())
@@ -494,19 +561,136 @@ impl Explorer {
 }
 
 impl Explorer {
-    /// The overlay's lines for parameters `p`: per station the measured PSD (points inside
-    /// the plotted band, converted) and the model at the station's distance.
-    fn overlay(&self, p: &Params, model: &Model, curve: &Curve, o: &Options) -> Vec<plot::Series> {
+    /// The items of a drawing: the curve, the stations' and receivers' lines, the pins not
+    /// cached for the options.
+    fn items(&self, input: &Input) -> Vec<Item> {
+        let mut items = self.line_items(input);
+        self.pin_items(&input.options, &mut items);
+        items
+    }
+
+    /// The items of a drawing with every pin, cached or not (to match results against).
+    fn all_items(&self, input: &Input) -> Vec<Item> {
+        let mut items = self.line_items(input);
+        self.every_pin_item(&input.options, &mut items);
+        items
+    }
+
+    fn line_items(&self, input: &Input) -> Vec<Item> {
+        let (p, o, r) = (&input.p, &input.options, input.railway);
+        let mut items = vec![Item::new(Part::Main, 0, p, r, o, o.points, None)];
+        if !self.stations.is_empty() {
+            // A quarter of the main curve's points (128 at the default 512), fewer while dragging.
+            let points = (o.points / 4).clamp(2, STATION_POINTS);
+            for (i, s) in self.stations.iter().enumerate() {
+                if p.with("a", s.distance_m).is_ok() {
+                    items.push(Item::new(
+                        Part::Station,
+                        i,
+                        p,
+                        r,
+                        o,
+                        points,
+                        Some(s.distance_m),
+                    ));
+                }
+            }
+        }
+        self.receiver_items(p, r, o, &mut items);
+        items
+    }
+
+    /// Draw a computed drawing: the lines in their order, the legend, the summary.
+    fn draw_curves(
+        &mut self,
+        input: Input,
+        computed: Vec<(Item, Curve)>,
+    ) -> Result<JsValue, JsValue> {
+        let Input {
+            p,
+            options,
+            railway,
+            model,
+        } = input;
+        let mut curve = None;
+        let mut lines = Vec::new();
+        for (item, c) in computed {
+            match item.part {
+                Part::Main => curve = Some(c),
+                Part::Pin => self.keep_pin_curve(&item, c),
+                _ => lines.push((item, c)),
+            }
+        }
+        let curve = curve.ok_or_else(|| convert::state_error("no main curve"))?;
+        let mut extra = self.overlay(&p, &curve, &options, &lines);
+        self.what_if_lines(&p, railway.as_ref(), &curve, &options, &mut extra);
+        self.receiver_lines(&lines, &mut extra);
+        // With measured stations the model's line is named by its distance; beside pins and
+        // receivers as the current curve.
+        let legend: Vec<LegendEntry> = if extra.is_empty() {
+            Vec::new()
+        } else {
+            let a = p.values().a;
+            let head = if self.stations.is_empty() {
+                current_entry(&p)
+            } else {
+                LegendEntry::model(format!("model at a = {} m", sig4(a)), a)
+            };
+            std::iter::once(head)
+                .chain(extra.iter().map(LegendEntry::of))
+                .collect()
+        };
+        let mut summary = summarize(&p, &model, &curve, &options);
+        summary.legend = legend.clone();
+        if let Some(r) = &railway {
+            summary.mode = Mode::Rail;
+            summary.track_label = Some(r.track.label());
+            summary.line_spacing_hz = Some(p.values().v / r.car_m);
+            summary.headway_m = Some(r.headway_m(p.values().v));
+            summary.train_length_m = Some(r.train_length_m());
+            // a >= u0 is about the road's axle stream; the railway has its own caveats.
+            summary.warnings = p
+                .warnings()
+                .iter()
+                .filter(|w| !matches!(w, Warning::DistanceBelowSpacing { .. }))
+                .map(ToString::to_string)
+                .chain(std::iter::once(RAIL_NOTE.to_owned()))
+                .collect();
+        }
+        let main_label = legend.first().map_or_else(
+            || format!("model at a = {} m", sig4(p.values().a)),
+            |e| e.label.clone(),
+        );
+        self.state = Some(State {
+            model,
+            railway,
+            options,
+            curve,
+            main_label,
+            extra,
+            legend,
+            frame: None,
+        });
+        self.redraw()?;
+        Ok(convert::to_js(&summary))
+    }
+
+    /// The overlay's lines: per station the measured PSD (points inside the plotted band,
+    /// converted) and the model at the station's distance, from its computed curve.
+    fn overlay(
+        &self,
+        p: &Params,
+        curve: &Curve,
+        o: &Options,
+        lines: &[(Item, Curve)],
+    ) -> Vec<Series> {
         let mut extra = Vec::new();
         let f = &curve.frequency_hz;
         if self.stations.is_empty() || f.len() < 2 {
             return extra;
         }
         let (f0, f1) = (f[0], f[f.len() - 1]);
-        // The grid of the curve's own band is valid; were it not, predictions are left out.
-        // A quarter of the main curve's points (128 at the default 512), fewer while dragging.
-        let grid = FrequencyGrid::log_spaced(f0, f1, (o.points / 4).clamp(2, STATION_POINTS)).ok();
-        for s in &self.stations {
+        for (i, s) in self.stations.iter().enumerate() {
             let color = plot::station_color(s.column);
             let points: Vec<(f64, f64)> = s
                 .frequency_hz
@@ -521,7 +705,7 @@ impl Explorer {
                 .filter(|(_, y)| y.is_finite() && *y > 0.0)
                 .collect();
             let d = sig4(s.distance_m);
-            extra.push(plot::Series {
+            extra.push(Series {
                 label: format!("{} measured ({d} m)", s.name),
                 color,
                 dash: Dash::Solid,
@@ -529,19 +713,18 @@ impl Explorer {
                 distance_m: s.distance_m,
                 points,
             });
-            let (Some(grid), Ok(at)) = (&grid, p.with("a", s.distance_m)) else {
-                continue;
-            };
-            let c = model
-                .with_params(&at)
-                .curve(grid, o.quantity, o.spectrum, Method::ClosedForm);
-            extra.push(plot::Series {
+            let model_line = lines.iter().find(|(it, _)| {
+                it.part == Part::Station && it.id == i && it.options.a_m == Some(s.distance_m)
+            });
+            let Some((_, c)) = model_line else { continue };
+            let _ = p;
+            extra.push(Series {
                 label: format!("model at {d} m"),
                 color,
                 dash: Dash::Dashed,
                 role: Role::Prediction,
                 distance_m: s.distance_m,
-                points: plot::positive_points(&c),
+                points: plot::positive_points(c),
             });
         }
         extra

@@ -1,70 +1,23 @@
 //! Every bound and default the page needs, in one place: the page reads them with
 //! [`limits`] (and the parameters' own ranges, labels, symbols and units with `specs()`), so
-//! that no number the binding enforces is written again in JS.
+//! that no number the binding enforces is written again in JS. The bounds themselves live in
+//! the shared crate, where every module (this one, the teaching and the measured-data
+//! modules) checks them.
 
 use groundvib_engine::analysis::DEFAULT_SEGMENT;
 use groundvib_engine::spectrum::{F_MAX_HZ, F_MIN_HZ, MAX_POINTS};
-use groundvib_engine::{Convention, Error, Quantity};
+use groundvib_engine::{Convention, Quantity};
+use groundvib_wasm_shared::convert::to_js;
+pub use groundvib_wasm_shared::limits::{
+    DPR_MAX, DPR_MIN, MAX_RECORD_SAMPLES, PICK_DEFAULT_HZ, PICK_MAX_HZ,
+};
+use groundvib_wasm_shared::stage::Stage;
+use groundvib_wasm_shared::Options;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-use crate::convert::{option_error, to_js};
+use crate::pins::MAX_PINS;
 use crate::receivers::MAX_RECEIVERS;
-use crate::teach::Stage;
-use crate::whatif::{MAX_PINS, MAX_RECORD_SAMPLES};
-use crate::Options;
-
-/// Smallest device pixel ratio a plot is drawn at.
-pub const DPR_MIN: f64 = 0.25;
-/// Largest device pixel ratio a plot is drawn at.
-pub const DPR_MAX: f64 = 8.0;
-/// The picked frequency of the chain panel when nothing else is asked for, Hz.
-pub const PICK_DEFAULT_HZ: f64 = 8.0;
-/// Highest picked frequency, Hz (`0 < f <= PICK_MAX_HZ`): the integrand and the link accept
-/// the same range.
-pub const PICK_MAX_HZ: f64 = 1000.0;
-
-/// A device pixel ratio, checked.
-///
-/// # Errors
-/// [`Error::InvalidOption`] with `key` unless `DPR_MIN <= dpr <= DPR_MAX`.
-pub(crate) fn check_dpr(key: &str, dpr: f64) -> Result<f64, Error> {
-    if dpr.is_finite() && (DPR_MIN..=DPR_MAX).contains(&dpr) {
-        Ok(dpr)
-    } else {
-        Err(option_error(
-            key,
-            format!("dpr = {dpr} is outside {DPR_MIN} <= dpr <= {DPR_MAX}"),
-        ))
-    }
-}
-
-/// A device pixel ratio brought into range (1 when it is not a number): for the small plots
-/// of the measured-data panel, whose ratio comes from the browser.
-pub(crate) fn clamp_dpr(dpr: f64) -> f64 {
-    if dpr.is_finite() {
-        dpr.clamp(DPR_MIN, DPR_MAX)
-    } else {
-        1.0
-    }
-}
-
-/// The picked frequency, checked.
-///
-/// # Errors
-/// [`Error::InvalidOption`] (key `picked_hz`) unless `0 < f <= PICK_MAX_HZ`.
-pub(crate) fn check_picked_hz(f_hz: f64) -> Result<(), Error> {
-    if f_hz.is_finite() && f_hz > 0.0 && f_hz <= PICK_MAX_HZ {
-        Ok(())
-    } else {
-        Err(option_error(
-            "picked_hz",
-            format!(
-                "the picked frequency {f_hz} Hz must be a number of Hz with 0 < f <= {PICK_MAX_HZ}"
-            ),
-        ))
-    }
-}
 
 /// A range with its default.
 #[derive(Serialize)]

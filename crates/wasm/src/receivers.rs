@@ -1,16 +1,20 @@
 //! Several receivers at once: the model at extra distances from the road, drawn on the main
 //! plot beside the current curve (issue 5). Each receiver is the current parameters with `a`
-//! changed, so the lines follow the sliders; 128 frequencies each.
+//! changed, so the lines follow the sliders; 128 frequencies each, computed with the other curves
+//! of a drawing (in the page's workers).
 
+use groundvib_engine::format::sig4;
 use groundvib_engine::params;
-use groundvib_engine::{Curve, FrequencyGrid, Method, Model, Params};
+use groundvib_engine::railway::RailwayConfig;
+use groundvib_engine::{Curve, Params};
+use groundvib_wasm_shared::convert::{option_error, to_js_error};
+use groundvib_wasm_shared::plot::{self, Role, Series};
+use groundvib_wasm_shared::small::{self, Dash};
+use groundvib_wasm_shared::Options;
 use wasm_bindgen::prelude::*;
 
-use crate::convert::{option_error, to_js_error};
-use crate::plot::{self, Role};
-use crate::small::{self, Dash};
-use crate::{Explorer, Options};
-use groundvib_engine::format::sig4;
+use crate::compute::{Item, Part};
+use crate::Explorer;
 
 /// Most extra receivers.
 pub const MAX_RECEIVERS: usize = 4;
@@ -56,37 +60,34 @@ impl Explorer {
 }
 
 impl Explorer {
-    /// Extra lines of the receivers for the plot of `curve` with parameters `p`.
-    pub(crate) fn receiver_lines(
+    /// The plan's items of the receivers: the current parameters with `a` changed.
+    pub(crate) fn receiver_items(
         &self,
         p: &Params,
-        model: &Model,
-        curve: &Curve,
+        railway: Option<RailwayConfig>,
         o: &Options,
-        extra: &mut Vec<plot::Series>,
+        items: &mut Vec<Item>,
     ) {
-        let f = &curve.frequency_hz;
-        if self.receivers.is_empty() || f.len() < 2 {
-            return;
-        }
-        let Ok(grid) =
-            FrequencyGrid::log_spaced(f[0], f[f.len() - 1], RECEIVER_POINTS.min(o.points.max(2)))
-        else {
-            return;
-        };
+        let points = RECEIVER_POINTS.min(o.points.max(2));
         for (i, &d) in self.receivers.iter().enumerate() {
-            let Ok(at) = p.with("a", d) else { continue };
-            let c = model
-                .with_params(&at)
-                .curve(&grid, o.quantity, o.spectrum, Method::ClosedForm);
-            let color = RECEIVER_COLORS[i % MAX_RECEIVERS];
-            extra.push(plot::Series {
+            if p.with("a", d).is_ok() {
+                items.push(Item::new(Part::Receiver, i, p, railway, o, points, Some(d)));
+            }
+        }
+    }
+
+    /// Extra lines of the receivers from their computed curves.
+    pub(crate) fn receiver_lines(&self, computed: &[(Item, Curve)], extra: &mut Vec<Series>) {
+        for (item, c) in computed.iter().filter(|(i, _)| i.part == Part::Receiver) {
+            let d = item.options.a_m.unwrap_or(f64::NAN);
+            let color = RECEIVER_COLORS[item.id % MAX_RECEIVERS];
+            extra.push(Series {
                 label: format!("receiver at {} m", sig4(d)),
                 color,
                 dash: Dash::Solid,
                 role: Role::Receiver,
                 distance_m: d,
-                points: plot::positive_points(&c),
+                points: plot::positive_points(c),
             });
         }
     }

@@ -1,8 +1,10 @@
-//! Binding tests in headless Chromium: a JS object in, a validated set or a named error out;
-//! the explorer keeps its last good curve when an update is rejected.
+//! Binding tests of the core module in headless Chromium: a JS object in, a validated set or a
+//! named error out; the explorer keeps its last good curve when an update is rejected; the
+//! compute-only surface of the workers (a block of a curve equals the same block of the whole
+//! curve; plan + compute + show draws what update draws).
 #![cfg(target_arch = "wasm32")]
 
-use groundvib_wasm::{defaults, validate, Explorer};
+use groundvib_wasm::{compute_curve, defaults, validate, Explorer};
 use js_sys::{Object, Reflect};
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::*;
@@ -37,6 +39,14 @@ fn canvas() -> web_sys::HtmlCanvasElement {
     c.set_width(800);
     c.set_height(500);
     c
+}
+
+fn num(o: &JsValue, k: &str) -> f64 {
+    get(o, k).as_f64().unwrap_or(f64::NAN)
+}
+
+fn array_len(v: &JsValue) -> u32 {
+    js_sys::Array::from(v).length()
 }
 
 #[wasm_bindgen_test]
@@ -131,197 +141,6 @@ fn explorer_draws_and_keeps_the_last_good_curve() {
     assert!(ex.probe(-10.0).is_null());
 }
 
-// ---- measured data --------------------------------------------------------------------------
-
-use groundvib_engine::{Convention, Model, Params, Quantity};
-use groundvib_wasm::{Measured, MeasuredReader};
-
-const SPECTRA: &[u8] = include_bytes!("../../../tests/data/records/site_spectra.csv");
-
-fn read(bytes: &[u8], chunk: usize) -> Result<Measured, JsValue> {
-    let mut r = MeasuredReader::new();
-    for c in bytes.chunks(chunk) {
-        r.push(c)?;
-    }
-    r.finish()
-}
-
-fn num(o: &JsValue, k: &str) -> f64 {
-    get(o, k).as_f64().unwrap_or(f64::NAN)
-}
-
-/// Three stations 20 m apart: noise, and copies delayed by 10 and 20 samples at 200 Hz.
-fn records_csv() -> String {
-    let n = 4096;
-    let mut seed: u64 = 7;
-    let x: Vec<f64> = (0..n)
-        .map(|_| {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        })
-        .collect();
-    let at = |i: usize, k: usize| x[(i + n - k) % n];
-    let mut s = String::from("# synthetic\ntime (s),near 10m,mid 30m,far 50m\n");
-    for i in 0..n {
-        s += &format!(
-            "{},{},{},{}\n",
-            i as f64 / 200.0,
-            at(i, 0),
-            0.5 * at(i, 10),
-            0.25 * at(i, 20)
-        );
-    }
-    s
-}
-
-#[wasm_bindgen_test]
-fn measured_records_are_read_in_any_chunks_and_analysed() {
-    let csv = records_csv();
-    let mut m = read(csv.as_bytes(), 777).unwrap();
-    assert_eq!(m.guessed_kind(), "records");
-    assert!(get(&m.info(), "kind").is_undefined());
-    let info = m.set_kind("auto").unwrap();
-    assert_eq!(get(&info, "kind").as_string().as_deref(), Some("records"));
-    assert_eq!(num(&info, "sample_rate_hz"), 200.0);
-    let suggested = get(&info, "suggested_distances");
-    assert_eq!(
-        js_sys::JSON::stringify(&suggested).unwrap(),
-        "[10,30,50]".to_string()
-    );
-    // No distances yet: nothing to analyse.
-    assert!(m.analyze(JsValue::UNDEFINED).is_err());
-    m.set_distances(suggested).unwrap();
-    let a = m
-        .analyze(obj(&[("segment", 512.into()), ("overlap", 0.5.into())]))
-        .unwrap();
-    assert_eq!(num(&a, "segment"), 512.0);
-    let pairs = js_sys::Array::from(&get(&a, "pairs"));
-    assert_eq!(pairs.length(), 2);
-    for p in pairs.iter() {
-        let v = num(&p, "velocity_m_s");
-        assert!((v / 400.0 - 1.0).abs() < 1e-3, "velocity {v}");
-    }
-    // Bad settings and distances name themselves and keep the handle usable.
-    let e = m.analyze(obj(&[("segment", 4.into())])).unwrap_err();
-    assert!(message(&e).contains("segment"), "{}", message(&e));
-    let e = m.analyze(obj(&[("windw", "hann".into())])).unwrap_err();
-    assert!(message(&e).contains("windw"), "{}", message(&e));
-    let bad = js_sys::JSON::parse("[10, -3, 50]").unwrap();
-    let e = m.set_distances(bad).unwrap_err();
-    assert!(message(&e).contains("mid 30m"), "{}", message(&e));
-    m.set_distances(js_sys::JSON::parse("[10, null, 50]").unwrap())
-        .unwrap();
-    let a = m.analyze(JsValue::UNDEFINED).unwrap();
-    assert_eq!(js_sys::Array::from(&get(&a, "pairs")).length(), 1);
-    m.draw_records(&canvas(), 1.0).unwrap();
-    m.draw_correlation(&canvas(), 2.0).unwrap();
-    m.draw_coherence(&canvas(), 1.0).unwrap();
-    // The overlay adds the stations and the model at their distances to the legend.
-    let mut ex = Explorer::new(canvas());
-    assert_eq!(ex.set_measured(&m), 2);
-    let s = ex.update(obj(&[]), JsValue::UNDEFINED).unwrap();
-    let legend = js_sys::Array::from(&get(&s, "legend"));
-    assert_eq!(legend.length(), 5, "model + 2 × (measured, prediction)");
-    ex.clear_measured();
-    let s = ex.update(obj(&[]), JsValue::UNDEFINED).unwrap();
-    assert_eq!(js_sys::Array::from(&get(&s, "legend")).length(), 0);
-}
-
-#[wasm_bindgen_test]
-fn measured_spectra_fit_v_r_and_damping() {
-    let mut m = read(SPECTRA, 100).unwrap();
-    assert_eq!(m.guessed_kind(), "spectra");
-    let info = m.set_kind("spectra").unwrap();
-    m.set_distances(get(&info, "suggested_distances")).unwrap();
-    assert!(
-        m.analyze(JsValue::UNDEFINED).is_err(),
-        "no analysis of spectra"
-    );
-    let start = obj(&[("v_r", 240.0.into()), ("damping", 0.003.into())]);
-    let r = m.fit(start, obj(&[("spreading", "line".into())])).unwrap();
-    let est = js_sys::Array::from(&get(&r, "estimates"));
-    let value = |i: u32| num(&est.get(i), "value");
-    assert!((value(0) / 180.38 - 1.0).abs() < 2e-3, "v_r {}", value(0));
-    assert!(
-        (value(1) / 0.00146 - 1.0).abs() < 2e-3,
-        "damping {}",
-        value(1)
-    );
-    // Overlaid in another quantity and convention, the measured spectra (the model's own
-    // values at 18 and 118 m) lie on the model at their distances.
-    let mut ex = Explorer::new(canvas());
-    assert_eq!(ex.set_measured(&m), 2);
-    ex.update(
-        obj(&[]),
-        obj(&[
-            ("quantity", "velocity".into()),
-            ("spectrum", "two-sided-rad".into()),
-        ]),
-    )
-    .unwrap();
-    let curves = js_sys::Array::from(&ex.overlay_curves());
-    assert_eq!(curves.length(), 4);
-    let mut checked = 0;
-    for c in curves.iter() {
-        if get(&c, "role").as_string().as_deref() != Some("measured") {
-            continue;
-        }
-        let d = num(&c, "distance_m");
-        let model = Model::new(&Params::paper().with("a", d).unwrap());
-        let f = js_sys::Array::from(&get(&c, "frequency_hz"));
-        let g = js_sys::Array::from(&get(&c, "psd"));
-        assert_eq!(f.length(), 40);
-        for (x, y) in f.iter().zip(g.iter()) {
-            let (x, y) = (x.as_f64().unwrap(), y.as_f64().unwrap());
-            let want = model.psd_at(x, Quantity::Velocity, Convention::TwoSidedRad);
-            assert!(
-                (y / want - 1.0).abs() < 1e-9,
-                "{d} m, {x} Hz: {y} vs {want}"
-            );
-            checked += 1;
-        }
-    }
-    assert_eq!(checked, 80);
-    let e = m
-        .fit(JsValue::UNDEFINED, obj(&[("spreading", "plane".into())]))
-        .unwrap_err();
-    assert!(message(&e).contains("plane"));
-    let e = m
-        .fit(obj(&[("v_r", (-1.0).into())]), JsValue::UNDEFINED)
-        .unwrap_err();
-    assert_eq!(error_key(&e).as_deref(), Some("v_r"));
-    // Read as records, the same file fails at a named line and column, and can be re-read.
-    let e = m.set_kind("records").unwrap_err();
-    assert!(num(&e, "line") > 0.0 && num(&e, "column") >= 1.0);
-    m.set_kind("spectra").unwrap();
-}
-
-#[wasm_bindgen_test]
-fn bad_files_throw_errors_with_line_and_column() {
-    let e = read(b"# c\ntime,a\n0,1\n0.01,x2\n", 5).err().unwrap();
-    assert_eq!(num(&e, "line"), 4.0);
-    assert_eq!(num(&e, "column"), 2.0);
-    assert!(
-        message(&e).starts_with("line 4, column 2: "),
-        "{}",
-        message(&e)
-    );
-    let e = read(b"", 5).err().unwrap();
-    assert_eq!(num(&e, "column"), 0.0);
-    // The reader refuses to be used after finishing.
-    let mut r = MeasuredReader::new();
-    r.push(b"t,a\n0,1\n").unwrap();
-    assert!(r.finish().is_ok());
-    assert!(r.push(b"1,2\n").is_err());
-    assert!(r.finish().is_err());
-}
-
-fn array_len(v: &JsValue) -> u32 {
-    js_sys::Array::from(v).length()
-}
-
 #[wasm_bindgen_test]
 fn pins_are_limited_named_by_difference_and_cleared() {
     let mut ex = Explorer::new(canvas());
@@ -358,96 +177,6 @@ fn pins_are_limited_named_by_difference_and_cleared() {
     assert_eq!(ex.pin_count(), 0);
     let s = ex.update(obj(&[]), JsValue::UNDEFINED).unwrap();
     assert_eq!(array_len(&get(&s, "legend")), 0);
-}
-
-#[wasm_bindgen_test]
-fn bands_add_up_and_criteria_are_compared() {
-    let mut ex = Explorer::new(canvas());
-    ex.update(obj(&[]), obj(&[("spectrum", "two-sided-rad".into())]))
-        .unwrap();
-    let ids = js_sys::Array::of2(&"fta-cat1".into(), &"vc-a".into());
-    let b = ex.draw_bands(canvas(), canvas(), ids).unwrap();
-    let rows = js_sys::Array::from(&get(&b, "rows"));
-    assert!(rows.length() >= 15);
-    let sum: f64 = rows
-        .iter()
-        .map(|r| get(&r, "acceleration_rms").as_f64().unwrap().powi(2))
-        .sum();
-    let total = get(&b, "covered_acceleration_rms").as_f64().unwrap();
-    assert!((sum.sqrt() / total - 1.0).abs() < 1e-9);
-    let crit = js_sys::Array::from(&get(&b, "criteria"));
-    assert_eq!(crit.length(), 2);
-    let overall = get(&b, "overall_vdb").as_f64().unwrap();
-    let cat1 = crit.get(0);
-    assert!((get(&cat1, "margin_db").as_f64().unwrap() - (overall - 65.0)).abs() < 1e-9);
-    assert!(get(&crit.get(1), "at_hz").as_f64().is_some());
-    assert!(array_len(&groundvib_wasm::criteria()) >= 16);
-    let classes = groundvib_wasm::road_classes();
-    assert_eq!(array_len(&classes), 8);
-}
-
-#[wasm_bindgen_test]
-fn chain_and_integrand_draw_and_reject_bad_frequencies() {
-    let mut ex = Explorer::new(canvas());
-    assert!(ex.draw_integrand(canvas(), 8.0).is_err(), "no curve yet");
-    ex.update(obj(&[]), JsValue::UNDEFINED).unwrap();
-    let list = js_sys::Array::new();
-    for _ in 0..5 {
-        list.push(&canvas());
-    }
-    let c = ex.draw_chain(list, 8.0).unwrap();
-    assert_eq!(array_len(&get(&c, "stages")), 5);
-    assert!(ex.draw_chain(js_sys::Array::new(), 8.0).is_err());
-    let r = ex.draw_integrand(canvas(), 8.0).unwrap();
-    assert!(get(&r, "aria").as_string().unwrap().contains("f = 8 Hz"));
-    assert!(get(&r, "sentence")
-        .as_string()
-        .unwrap()
-        .contains("Ω/(1 ± v/v_R)"));
-    for bad in [0.0, -1.0, f64::NAN, 1e9] {
-        assert!(ex.draw_integrand(canvas(), bad).is_err(), "{bad}");
-    }
-}
-
-#[wasm_bindgen_test]
-fn records_are_synthesised_and_exported() {
-    let mut ex = Explorer::new(canvas());
-    ex.update(obj(&[]), JsValue::UNDEFINED).unwrap();
-    assert!(ex.record_csv().is_none());
-    let r = ex.synthesize(3.0, 10.0, 128.0, canvas()).unwrap();
-    assert_eq!(get(&r, "samples").as_f64(), Some(1280.0));
-    assert_eq!(
-        get(&r, "cut").as_bool(),
-        Some(true),
-        "100 Hz curve above 64 Hz Nyquist"
-    );
-    let csv = ex.record_csv().unwrap();
-    assert_eq!(csv.lines().count(), 1281);
-    assert!(csv.starts_with("time_s,acceleration [m/s^2]\n"));
-    let w = ex.record_wav().unwrap();
-    let bytes = js_sys::Uint8Array::new(&get(&w, "bytes")).to_vec();
-    assert_eq!(&bytes[..4], b"RIFF");
-    assert!(get(&w, "scale").as_f64().unwrap() > 0.0);
-    // the Welch PSD joins the plot's legend; hidden on request
-    let s = ex.update(obj(&[]), JsValue::UNDEFINED).unwrap();
-    assert_eq!(array_len(&get(&s, "legend")), 2);
-    ex.set_record_overlay(false);
-    let s = ex.update(obj(&[]), JsValue::UNDEFINED).unwrap();
-    assert_eq!(array_len(&get(&s, "legend")), 0);
-    // odd sample counts are rounded up to even; bad inputs are errors
-    let r = ex.synthesize(1.0, 1.0, 33.0, canvas()).unwrap();
-    assert_eq!(get(&r, "samples").as_f64(), Some(34.0));
-    for (seed, d, fs) in [
-        (-1.0, 1.0, 64.0),
-        (1.5, 1.0, 64.0),
-        (1.0, 0.0, 64.0),
-        (1.0, 1e6, 1e4),
-    ] {
-        assert!(
-            ex.synthesize(seed, d, fs, canvas()).is_err(),
-            "{seed} {d} {fs}"
-        );
-    }
 }
 
 #[wasm_bindgen_test]
@@ -566,92 +295,6 @@ fn railway_mode_draws_train_lines_and_names_bad_fields() {
     assert_eq!(get(&get(&p, "manchester"), "car_m").as_f64(), Some(25.0));
 }
 
-// ---- legible plots --------------------------------------------------------------------------
-
-fn strings(v: &JsValue) -> Vec<String> {
-    js_sys::Array::from(v)
-        .iter()
-        .filter_map(|x| x.as_string())
-        .collect()
-}
-
-/// The axes of a drawn plot have at least two numbered ticks each, written without `e`
-/// notation, and every text box inside the canvas and apart from the others.
-fn assert_legible(axes: &JsValue, what: &str) {
-    let (x, y) = (
-        strings(&get(axes, "x_ticks")),
-        strings(&get(axes, "y_ticks")),
-    );
-    assert!(x.len() >= 2 && y.len() >= 2, "{what}: {x:?} {y:?}");
-    for t in x.iter().chain(&y) {
-        assert!(!t.contains('e'), "{what}: tick {t}");
-    }
-    assert_eq!(get(axes, "legible").as_bool(), Some(true), "{what}");
-}
-
-#[wasm_bindgen_test]
-fn integrand_labels_do_not_overlap_and_every_axis_is_numbered() {
-    let mut ex = Explorer::new(canvas());
-    ex.update(obj(&[]), JsValue::UNDEFINED).unwrap();
-    for f in [1.9, 8.0, 20.0] {
-        let r = ex.draw_integrand(canvas(), f).unwrap();
-        assert_legible(&get(&r, "axes"), &format!("integrand at {f} Hz"));
-        let boxes: Vec<[f64; 4]> = js_sys::Array::from(&get(&r, "label_boxes"))
-            .iter()
-            .map(|b| ["x0", "y0", "x1", "y1"].map(|k| num(&b, k)))
-            .collect();
-        // at 1.9 Hz the (+Ω1 − ω)/v line meets the +ω/v_R peak: both labels drawn, apart
-        let texts: Vec<String> = js_sys::Array::from(&get(&r, "label_boxes"))
-            .iter()
-            .filter_map(|b| get(&b, "text").as_string())
-            .collect();
-        if f == 1.9 {
-            assert!(texts.iter().any(|t| t == "(+Ω1 − ω)/v"), "{texts:?}");
-            assert!(texts.iter().any(|t| t == "+ω/v_R"), "{texts:?}");
-        }
-        assert!(boxes.len() >= 3, "{f} Hz: {texts:?}");
-        for (i, a) in boxes.iter().enumerate() {
-            assert!(
-                a[0] >= 0.0 && a[1] >= 0.0 && a[2] <= 800.0 && a[3] <= 500.0,
-                "{f} Hz: {a:?}"
-            );
-            for b in &boxes[i + 1..] {
-                let apart = a[2] <= b[0] || b[2] <= a[0] || a[3] <= b[1] || b[3] <= a[1];
-                assert!(apart, "{f} Hz: {a:?} meets {b:?}");
-            }
-        }
-    }
-}
-
-#[wasm_bindgen_test]
-fn chain_stages_have_numbered_axes_and_cut_curves_below_the_axis() {
-    let mut ex = Explorer::new(canvas());
-    // a = 40 m: the half-space response falls below the plotted range at high frequency
-    ex.update(obj(&[("a", 40.0.into())]), JsValue::UNDEFINED)
-        .unwrap();
-    let list = js_sys::Array::new();
-    for _ in 0..5 {
-        list.push(&canvas());
-    }
-    let c = ex.draw_chain(list, 8.0).unwrap();
-    let stages = js_sys::Array::from(&get(&c, "stages"));
-    for st in stages.iter() {
-        let id = get(&st, "id").as_string().unwrap();
-        assert_legible(&get(&st, "axes"), &id);
-    }
-    let half = get(&stages.get(4), "axes");
-    let clipped = get(&half, "clipped").as_string().unwrap_or_default();
-    assert!(clipped.starts_with("below 10⁻"), "{clipped}");
-    // the road stage is a straight line well inside its axis: nothing cut
-    let road = get(&stages.get(0), "axes");
-    assert!(
-        get(&road, "clipped").as_string().is_none(),
-        "{:?} {:?}",
-        get(&road, "clipped"),
-        get(&road, "y_range")
-    );
-}
-
 #[wasm_bindgen_test]
 fn the_crosshair_reads_db_in_db_mode() {
     let mut ex = Explorer::new(canvas());
@@ -700,24 +343,205 @@ fn criteria_carry_a_group_and_fta_curves_are_not_called_iso() {
 }
 
 #[wasm_bindgen_test]
-fn band_legend_stands_outside_the_plot_and_distance_axes_are_numbered() {
+fn criteria_and_road_classes_are_listed() {
+    assert!(array_len(&groundvib_wasm::criteria()) >= 16);
+    assert_eq!(array_len(&groundvib_wasm::road_classes()), 8);
+    let d = groundvib_wasm::measured_defaults();
+    assert_eq!(get(&get(&d, "analysis"), "overlap").as_f64(), Some(0.5));
+    assert_eq!(
+        get(&get(&d, "fit"), "spreading").as_string().as_deref(),
+        Some("line")
+    );
+}
+
+// ---- the compute-only surface of the workers ------------------------------------------------
+
+fn f64s(v: &JsValue) -> Vec<f64> {
+    if let Some(a) = v.dyn_ref::<js_sys::Float64Array>() {
+        return a.to_vec();
+    }
+    js_sys::Array::from(v)
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
+}
+
+fn u32s(v: &JsValue) -> Vec<u32> {
+    v.dyn_ref::<js_sys::Uint32Array>().unwrap().to_vec()
+}
+
+/// The blocks `cuts` (ascending, from 0 to `points`) of a curve put side by side.
+fn by_blocks(params: &JsValue, options: &JsValue, cuts: &[usize]) -> (Vec<f64>, Vec<u32>) {
+    let (mut psd, mut evals) = (Vec::new(), Vec::new());
+    for w in cuts.windows(2) {
+        let b = compute_curve(params.clone(), options.clone(), w[0], w[1]).unwrap();
+        assert_eq!(num(&b, "from") as usize, w[0]);
+        assert_eq!(num(&b, "to") as usize, w[1]);
+        psd.extend(f64s(&get(&b, "psd")));
+        evals.extend(u32s(&get(&b, "evaluations")));
+    }
+    (psd, evals)
+}
+
+#[wasm_bindgen_test]
+fn a_block_of_the_curve_equals_the_same_block_of_the_whole_curve() {
+    let road = obj(&[("points", 97.into()), ("quantity", "velocity".into())]);
+    let railway = obj(&[
+        ("points", 97.into()),
+        ("railway", obj(&[("track", "fra4".into())])),
+    ]);
+    let receiver = obj(&[("points", 40.into()), ("a_m", 80.0.into())]);
+    for (what, options) in [("road", road), ("railway", railway), ("receiver", receiver)] {
+        let params = obj(&[("v", 27.0.into())]);
+        let n = num(&options, "points") as usize;
+        let whole = compute_curve(params.clone(), options.clone(), 0, n).unwrap();
+        let (psd, evals) = (f64s(&get(&whole, "psd")), u32s(&get(&whole, "evaluations")));
+        assert_eq!(psd.len(), n);
+        assert!(psd.iter().all(|y| *y > 0.0), "{what}");
+        assert!(evals.iter().all(|e| *e > 0), "{what}");
+        for cuts in [
+            vec![0, n / 2, n],
+            vec![0, 1, 2, n - 1, n],
+            vec![0, 13, 14, n - 10, n - 9, n],
+            (0..=n).collect::<Vec<_>>(),
+        ] {
+            let (p, e) = by_blocks(&params, &options, &cuts);
+            // bit for bit: the same arithmetic at every frequency (a railway cell reads its
+            // neighbours, which each block computes too)
+            assert_eq!(p, psd, "{what} {cuts:?}");
+            assert_eq!(e, evals, "{what} {cuts:?}");
+        }
+    }
+    // the whole curve is the explorer's, at the explorer's axis
     let mut ex = Explorer::new(canvas());
-    ex.update(obj(&[]), JsValue::UNDEFINED).unwrap();
-    let ids = js_sys::Array::new();
-    for id in [
-        "iso-perception",
-        "fta-workshop",
-        "fta-residential-night",
-        "vc-a",
-    ] {
-        ids.push(&id.into());
+    ex.update(
+        obj(&[("v", 27.0.into())]),
+        obj(&[("quantity", "velocity".into())]),
+    )
+    .unwrap();
+    let whole = compute_curve(
+        obj(&[("v", 27.0.into())]),
+        obj(&[("quantity", "velocity".into())]),
+        0,
+        512,
+    )
+    .unwrap();
+    assert_eq!(f64s(&get(&whole, "psd")), f64s(&get(&ex.curve(), "psd")));
+    // a block outside the grid, or empty, names the range; bad input names its key
+    for (from, to) in [(0, 0), (10, 5), (0, 513)] {
+        let e = compute_curve(obj(&[]), JsValue::UNDEFINED, from, to).unwrap_err();
+        assert_eq!(error_key(&e).as_deref(), Some("range"), "{from}..{to}");
     }
-    let b = ex.draw_bands(canvas(), canvas(), ids).unwrap();
-    for k in ["axes_acceleration", "axes_velocity"] {
-        let axes = get(&b, k);
-        assert_legible(&axes, k);
-        assert_eq!(get(&axes, "legend_outside").as_bool(), Some(true), "{k}");
+    let e = compute_curve(obj(&[("v", (-1.0).into())]), JsValue::UNDEFINED, 0, 10).unwrap_err();
+    assert_eq!(error_key(&e).as_deref(), Some("v"));
+    let e = compute_curve(obj(&[]), obj(&[("a_m", "far".into())]), 0, 10).unwrap_err();
+    assert_eq!(error_key(&e).as_deref(), Some("options.a_m"));
+    let e = compute_curve(
+        obj(&[]),
+        obj(&[("railway", obj(&[("cars", 2.5.into())]))]),
+        0,
+        10,
+    )
+    .unwrap_err();
+    assert_eq!(error_key(&e).as_deref(), Some("railway.cars"));
+}
+
+/// Compute a plan's items in blocks (as the pool does, two workers) and return the results.
+fn compute_plan(plan: &JsValue) -> js_sys::Array {
+    let out = js_sys::Array::new();
+    for it in js_sys::Array::from(plan).iter() {
+        let (params, options) = (get(&it, "params"), get(&it, "options"));
+        let n = num(&options, "points") as usize;
+        let (psd, evals) = by_blocks(&params, &options, &[0, n / 3, n]);
+        let r = obj(&[
+            ("part", get(&it, "part")),
+            ("id", get(&it, "id")),
+            ("psd", js_sys::Float64Array::from(psd.as_slice()).into()),
+            (
+                "evaluations",
+                js_sys::Uint32Array::from(evals.as_slice()).into(),
+            ),
+            ("converged", true.into()),
+        ]);
+        out.push(&r);
     }
-    let d = ex.draw_distance(canvas()).unwrap();
-    assert_legible(&get(&d, "axes"), "distance");
+    out
+}
+
+#[wasm_bindgen_test]
+fn plan_compute_and_show_draw_what_update_draws() {
+    let options = obj(&[("quantity", "velocity".into())]);
+    let params = obj(&[("v", 22.0.into())]);
+    // the same pins and receivers on both explorers
+    let setup = |ex: &mut Explorer| {
+        ex.pin_params(obj(&[("v", 35.0.into())]), JsValue::UNDEFINED)
+            .unwrap();
+        ex.set_receivers(vec![60.0, 120.0]).unwrap();
+    };
+    let mut a = Explorer::new(canvas());
+    setup(&mut a);
+    let sa = a.update(params.clone(), options.clone()).unwrap();
+    let mut b = Explorer::new(canvas());
+    setup(&mut b);
+    let plan = b.plan(params.clone(), options.clone()).unwrap();
+    let parts: Vec<String> = js_sys::Array::from(&plan)
+        .iter()
+        .map(|it| get(&it, "part").as_string().unwrap())
+        .collect();
+    assert_eq!(parts, ["main", "receiver", "receiver", "pin"]);
+    let sb = b
+        .show(params.clone(), options.clone(), compute_plan(&plan))
+        .unwrap();
+    assert_eq!(
+        js_sys::JSON::stringify(&sa).unwrap(),
+        js_sys::JSON::stringify(&sb).unwrap()
+    );
+    assert_eq!(
+        js_sys::JSON::stringify(&a.curve()).unwrap(),
+        js_sys::JSON::stringify(&b.curve()).unwrap()
+    );
+    assert_eq!(
+        js_sys::JSON::stringify(&a.overlay_curves()).unwrap(),
+        js_sys::JSON::stringify(&b.overlay_curves()).unwrap()
+    );
+    // the pin's curve is kept: the next plan for the same options leaves it out, and a
+    // drawing without its result still draws it
+    let plan = b.plan(obj(&[("v", 23.0.into())]), options.clone()).unwrap();
+    assert_eq!(array_len(&plan), 3);
+    let s = b
+        .show(
+            obj(&[("v", 23.0.into())]),
+            options.clone(),
+            compute_plan(&plan),
+        )
+        .unwrap();
+    assert_eq!(
+        array_len(&get(&s, "legend")),
+        4,
+        "model, 2 receivers, the pin"
+    );
+    // results of items that are gone are left out; without the main curve, an error
+    b.set_receivers(vec![]).unwrap();
+    let s = b
+        .show(
+            obj(&[("v", 23.0.into())]),
+            options.clone(),
+            compute_plan(&plan),
+        )
+        .unwrap();
+    assert_eq!(array_len(&get(&s, "legend")), 2, "model, the pin");
+    let e = b
+        .show(obj(&[]), options.clone(), js_sys::Array::new())
+        .unwrap_err();
+    assert_eq!(error_key(&e).as_deref(), Some("results"));
+    // a result of the wrong length is refused
+    let short = obj(&[
+        ("part", "main".into()),
+        ("id", 0.into()),
+        ("psd", js_sys::Float64Array::new_with_length(3).into()),
+    ]);
+    let e = b
+        .show(obj(&[]), options, js_sys::Array::of1(&short))
+        .unwrap_err();
+    assert_eq!(error_key(&e).as_deref(), Some("results"));
 }

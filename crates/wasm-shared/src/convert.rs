@@ -9,10 +9,10 @@ use serde::de::{DeserializeOwned, Visitor};
 use serde::{Deserializer, Serialize};
 use wasm_bindgen::JsValue;
 
-use crate::Options;
+use crate::options::Options;
 
 /// Serialize to a plain JS object (maps as objects, not `Map`s).
-pub(crate) fn to_js<T: Serialize + ?Sized>(v: &T) -> JsValue {
+pub fn to_js<T: Serialize + ?Sized>(v: &T) -> JsValue {
     let ser = serde_wasm_bindgen::Serializer::new().serialize_maps_as_objects(true);
     v.serialize(&ser).unwrap_or(JsValue::NULL)
 }
@@ -56,17 +56,17 @@ impl core::fmt::Display for Failure {
 }
 
 /// A [`Failure::State`] (no curve yet, a finished reader, …).
-pub(crate) fn state_error(message: &str) -> JsValue {
+pub fn state_error(message: &str) -> JsValue {
     to_js_error(Failure::State(message.to_owned()))
 }
 
 /// A [`Failure::Canvas`] from a drawing routine's message.
-pub(crate) fn canvas_error(message: String) -> JsValue {
+pub fn canvas_error(message: String) -> JsValue {
     to_js_error(Failure::Canvas(message))
 }
 
 /// An [`Error::InvalidOption`] about `key`.
-pub(crate) fn option_error(key: &str, message: String) -> Error {
+pub fn option_error(key: &str, message: String) -> Error {
     Error::InvalidOption {
         key: key.to_owned(),
         message,
@@ -175,7 +175,7 @@ fn field_names<T: DeserializeOwned>() -> &'static [&'static str] {
 /// # Errors
 /// [`Error::UnknownField`] (key `what`) naming an unknown setting and the known ones;
 /// [`Error::InvalidOption`] (key `what`) for a wrong type.
-pub(crate) fn read_settings<T: DeserializeOwned + Default>(
+pub fn read_settings<T: DeserializeOwned + Default>(
     what: &str,
     value: JsValue,
 ) -> Result<T, Error> {
@@ -209,7 +209,7 @@ pub(crate) fn read_settings<T: DeserializeOwned + Default>(
 /// [`Error::InvalidOption`] with key `options` (or `options.dpr`) for a wrong type, an
 /// unknown field or a device pixel ratio out of range; the railway's errors as
 /// [`railway_from_js`].
-pub(crate) fn options_from_js(obj: &JsValue) -> Result<(Options, Option<RailwayConfig>), Error> {
+pub fn options_from_js(obj: &JsValue) -> Result<(Options, Option<RailwayConfig>), Error> {
     if obj.is_undefined() || obj.is_null() {
         return Ok((Options::default(), None));
     }
@@ -240,7 +240,7 @@ pub(crate) fn options_from_js(obj: &JsValue) -> Result<(Options, Option<RailwayC
 /// The engine's [`Error::InvalidTrain`] (`railway.<field>`), [`Error::UnknownName`]
 /// (`railway.track`) or [`Error::UnknownField`] (`railway`) naming the value and the allowed
 /// range; the bogies must fit in a car.
-pub(crate) fn railway_from_js(r: &JsValue) -> Result<Option<RailwayConfig>, Error> {
+pub fn railway_from_js(r: &JsValue) -> Result<Option<RailwayConfig>, Error> {
     if r.is_undefined() || r.is_null() || *r == JsValue::FALSE {
         return Ok(None);
     }
@@ -272,7 +272,7 @@ pub(crate) fn railway_from_js(r: &JsValue) -> Result<Option<RailwayConfig>, Erro
 
 /// A [`ParamSpec`] as plain data for JS.
 #[derive(Serialize)]
-pub(crate) struct SpecJs {
+pub struct SpecJs {
     key: &'static str,
     symbol: &'static str,
     unit: &'static str,

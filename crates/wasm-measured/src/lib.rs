@@ -1,6 +1,11 @@
-//! Measured data: the user's own records or spectra, read in chunks on the page, analysed and
-//! fitted with the engine ([`groundvib_engine::table`], [`groundvib_engine::site`],
-//! [`groundvib_engine::fit`]), and drawn.
+//! # groundvib-measured
+//!
+//! Measured data, a wasm module of its own, loaded with the first file and run in a Web
+//! Worker: the user's own records or spectra, read in chunks (the worker reads the file),
+//! analysed and fitted with the engine ([`groundvib_engine::table`],
+//! [`groundvib_engine::site`], [`groundvib_engine::fit`]), and drawn on `OffscreenCanvas`es
+//! (the worker hands the page `ImageBitmap`s). The stations to overlay on the main plot go to
+//! the page as data ([`Measured::overlay_stations`], for `Explorer.set_measured`).
 //!
 //! ```js
 //! const reader = new MeasuredReader();
@@ -10,28 +15,33 @@
 //! m.set_distances(m.info().suggested_distances);        // from names like `a18m`
 //! const site = m.analyze({ segment: 1024, overlap: 0.5 }); // records only
 //! const fit = m.fit(params, { spreading: "line" });
-//! explorer.set_measured(m);                             // overlay on the main plot
+//! explorer.set_measured(m.overlay_stations());          // overlay on the main plot (the page)
 //! ```
 //!
 //! Nothing here is physics: the binding chooses which columns go to the engine, converts
 //! PSDs between quantities and conventions with the engine's own factors, and draws.
 
-use groundvib_engine::analysis::{WelchOptions, Window};
+#![forbid(unsafe_code)]
+
+mod plot;
+
+use groundvib_engine::analysis::WelchOptions;
 use groundvib_engine::fit::{fit, FitOptions, FitResult, Spreading, Station};
 use groundvib_engine::params::spec;
 use groundvib_engine::site::{analyze, PairSummary, SiteAnalysis, SiteOptions, StationRecord};
 use groundvib_engine::table::{Delimiter, SpectrumTable, Table, TableReader, TimeSeries};
 use groundvib_engine::{Convention, Error, Params, Quantity};
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 use wasm_bindgen::prelude::*;
-use web_sys::HtmlCanvasElement;
+use web_sys::OffscreenCanvas;
 
-use crate::convert::{
+use groundvib_wasm_shared::convert::{
     canvas_error, option_error, params_from_js, read_settings, state_error, to_js, to_js_error,
 };
-use crate::limits::clamp_dpr;
-use crate::measured_plot;
-use crate::plot::{hex, station_color};
+use groundvib_wasm_shared::limits::clamp_dpr;
+use groundvib_wasm_shared::measured_options::{AnalyzeOptions, FitOptionsJs};
+use groundvib_wasm_shared::overlay::OverlayStation;
+use groundvib_wasm_shared::plot::{hex, station_color};
 
 /// What a measured-data file holds (serialized as `"records"`, `"spectra"`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -159,6 +169,7 @@ impl MeasuredReader {
     /// A reader that has seen nothing.
     #[wasm_bindgen(constructor)]
     pub fn new() -> MeasuredReader {
+        console_error_panic_hook::set_once();
         MeasuredReader {
             reader: Some(TableReader::new()),
         }
@@ -203,18 +214,6 @@ enum Data {
     Spectra(SpectrumTable),
 }
 
-/// One station as overlaid on the main plot.
-#[derive(Debug, Clone)]
-pub(crate) struct OverlayStation {
-    pub name: String,
-    pub column: usize,
-    pub distance_m: f64,
-    pub frequency_hz: Vec<f64>,
-    pub psd: Vec<f64>,
-    pub quantity: Quantity,
-    pub convention: Convention,
-}
-
 /// A measured-data file read into memory (see the [module docs](self)): its table, the kind
 /// it is read as, each column's distance, what the data are, and the last site analysis.
 #[wasm_bindgen]
@@ -248,76 +247,6 @@ struct Info<'a> {
     colors: Vec<String>,
     quantity: Quantity,
     convention: Convention,
-}
-
-/// Settings of [`Measured::analyze`] (JS object; missing fields take the defaults).
-#[derive(Debug, Clone, Deserialize, Serialize)]
-#[serde(default, deny_unknown_fields)]
-struct AnalyzeOptions {
-    /// Welch segment length, samples (`null`: 1024, clamped to the record).
-    segment: Option<usize>,
-    /// Welch overlap fraction.
-    overlap: f64,
-    /// `"hann" | "rectangular"`.
-    window: Window,
-    /// Band of the mean coherence and the dominant frequency, Hz.
-    band_lo_hz: f64,
-    /// Band, Hz.
-    band_hi_hz: f64,
-    /// Soil density for `G0`, kg/m³.
-    rho: f64,
-    /// `F_RE = (v_S/v_R)²` for `G0`.
-    f_re: f64,
-    /// Largest lag searched, s (`null`: separation / 30 m/s).
-    max_lag_s: Option<f64>,
-}
-
-impl Default for AnalyzeOptions {
-    fn default() -> Self {
-        let d = SiteOptions::default();
-        Self {
-            segment: None,
-            overlap: d.welch.overlap,
-            window: d.welch.window,
-            band_lo_hz: d.band_hz.0,
-            band_hi_hz: d.band_hz.1,
-            rho: d.rho,
-            f_re: d.f_re,
-            max_lag_s: None,
-        }
-    }
-}
-
-/// Settings of [`Measured::fit`].
-#[derive(Debug, Clone, Deserialize, Serialize)]
-#[serde(default, deny_unknown_fields)]
-struct FitOptionsJs {
-    /// `"line" | "point"`.
-    spreading: Spreading,
-    /// Compare absolute levels.
-    absolute: bool,
-    /// Keys to vary (`null`: `v_r` and `damping`).
-    vary: Option<Vec<String>>,
-    /// Fit band, Hz.
-    f_lo_hz: f64,
-    /// Fit band, Hz.
-    f_hi_hz: f64,
-    /// Log-spaced bins.
-    max_bins: usize,
-}
-
-impl Default for FitOptionsJs {
-    fn default() -> Self {
-        let d = FitOptions::default();
-        Self {
-            spreading: d.spreading,
-            absolute: d.absolute,
-            vary: None,
-            f_lo_hz: d.f_lo_hz,
-            f_hi_hz: d.f_hi_hz,
-            max_bins: d.max_bins,
-        }
-    }
 }
 
 /// A station row of the analysis for the page.
@@ -355,23 +284,6 @@ struct FitJs<'a> {
     stations: Vec<String>,
     spreading: Spreading,
     band_hz: [f64; 2],
-}
-
-/// The default settings of the analysis and the fit: `{analysis: {segment, overlap, window,
-/// band_lo_hz, band_hi_hz, rho, f_re, max_lag_s}, fit: {spreading, absolute, vary, f_lo_hz,
-/// f_hi_hz, max_bins}}` (`null` segment: 1024 samples, clamped to the record; `null`
-/// `max_lag_s`: the separation over 30 m/s).
-#[wasm_bindgen]
-pub fn measured_defaults() -> JsValue {
-    #[derive(Serialize)]
-    struct Defaults {
-        analysis: AnalyzeOptions,
-        fit: FitOptionsJs,
-    }
-    to_js(&Defaults {
-        analysis: AnalyzeOptions::default(),
-        fit: FitOptionsJs::default(),
-    })
 }
 
 #[wasm_bindgen]
@@ -580,7 +492,7 @@ impl Measured {
     pub fn fit(&self, params: JsValue, options: JsValue) -> Result<JsValue, JsValue> {
         let base = params_from_js(&params)?;
         let o: FitOptionsJs = read_settings("fit", options).map_err(to_js_error)?;
-        let stations = self.overlay_stations();
+        let stations = self.stations();
         if stations.is_empty() {
             return Err(state_error(match &self.data {
                 Some(Data::Records(_)) => {
@@ -618,17 +530,24 @@ impl Measured {
         }))
     }
 
+    /// The stations to overlay on the main plot (`Explorer.set_measured`): records'
+    /// analysed channels (nearest first) or the spectrum columns with a distance (file
+    /// order), `[{name, column, distance_m, frequency_hz, psd, quantity, convention}]`, PSDs
+    /// as in the data.
+    pub fn overlay_stations(&self) -> JsValue {
+        to_js(&self.stations())
+    }
+
     /// Draw the records, one strip per column, decimated to the min and max of the samples
     /// under each pixel column (`dpr`: device pixel ratio).
     ///
     /// # Errors
     /// A JS `Error` if the file is not read as records or the canvas cannot be drawn on.
-    pub fn draw_records(&self, canvas: &HtmlCanvasElement, dpr: f64) -> Result<(), JsValue> {
+    pub fn draw_records(&self, canvas: &OffscreenCanvas, dpr: f64) -> Result<(), JsValue> {
         let Some(Data::Records(ts)) = &self.data else {
             return Err(state_error("the file is not read as records"));
         };
-        measured_plot::records(canvas, ts, self.quantity.unit(), clamp_dpr(dpr))
-            .map_err(canvas_error)
+        plot::records(canvas, ts, self.quantity.unit(), clamp_dpr(dpr)).map_err(canvas_error)
     }
 
     /// Draw the cross-correlation of every analysed pair against the lag, with the picked
@@ -636,9 +555,9 @@ impl Measured {
     ///
     /// # Errors
     /// A JS `Error` if there is no analysis with a pair, or the canvas cannot be drawn on.
-    pub fn draw_correlation(&self, canvas: &HtmlCanvasElement, dpr: f64) -> Result<(), JsValue> {
+    pub fn draw_correlation(&self, canvas: &OffscreenCanvas, dpr: f64) -> Result<(), JsValue> {
         let a = self.pairs_analysis()?;
-        measured_plot::correlation(canvas, a, clamp_dpr(dpr)).map_err(canvas_error)
+        plot::correlation(canvas, a, clamp_dpr(dpr)).map_err(canvas_error)
     }
 
     /// Draw the coherence of every analysed pair against frequency, with the analysis band
@@ -646,14 +565,14 @@ impl Measured {
     ///
     /// # Errors
     /// A JS `Error` if there is no analysis with a pair, or the canvas cannot be drawn on.
-    pub fn draw_coherence(&self, canvas: &HtmlCanvasElement, dpr: f64) -> Result<(), JsValue> {
+    pub fn draw_coherence(&self, canvas: &OffscreenCanvas, dpr: f64) -> Result<(), JsValue> {
         let a = self.pairs_analysis()?;
-        measured_plot::coherence(canvas, a, self.band_hz, clamp_dpr(dpr)).map_err(canvas_error)
+        plot::coherence(canvas, a, self.band_hz, clamp_dpr(dpr)).map_err(canvas_error)
     }
 }
 
 impl Measured {
-    fn from_table(table: Table) -> Self {
+    pub(crate) fn from_table(table: Table) -> Self {
         let n = table.n_columns().saturating_sub(1);
         Self {
             table,
@@ -715,7 +634,7 @@ impl Measured {
 
     /// The stations to overlay and fit: records' analysed channels (nearest first) or the
     /// spectrum columns with a distance (file order); PSDs as in the data.
-    pub(crate) fn overlay_stations(&self) -> Vec<OverlayStation> {
+    fn stations(&self) -> Vec<OverlayStation> {
         let columns = &self.table.headers()[1..];
         match &self.data {
             Some(Data::Records(_)) => self

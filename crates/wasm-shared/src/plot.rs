@@ -4,18 +4,18 @@
 use groundvib_engine::Curve;
 use plotters::prelude::*;
 use serde::Serialize;
-use web_sys::HtmlCanvasElement;
 
+use crate::canvas::Surface;
+use crate::options::Options;
 use crate::small::{self, Dash, Legend, Line, Small};
-use crate::Options;
 
 /// Curve colour: blue of the Okabe–Ito palette (safe for colour-blind readers).
-pub(crate) const CURVE: RGBColor = RGBColor(0, 114, 178);
+pub const CURVE: RGBColor = RGBColor(0, 114, 178);
 
 /// Colours of measuring stations, in column order: the rest of the Okabe–Ito palette
 /// (vermillion, bluish green, reddish purple, orange, sky blue, black; yellow left out, it is
 /// hard to see on white).
-pub(crate) const STATION_COLORS: [RGBColor; 6] = [
+pub const STATION_COLORS: [RGBColor; 6] = [
     RGBColor(213, 94, 0),
     RGBColor(0, 158, 115),
     RGBColor(204, 121, 167),
@@ -25,18 +25,18 @@ pub(crate) const STATION_COLORS: [RGBColor; 6] = [
 ];
 
 /// The station colour of data column `i` (0-based), cycling.
-pub(crate) fn station_color(i: usize) -> RGBColor {
+pub fn station_color(i: usize) -> RGBColor {
     STATION_COLORS[i % STATION_COLORS.len()]
 }
 
 /// `#rrggbb` of a colour, for the page's HTML legend.
-pub(crate) fn hex(c: RGBColor) -> String {
+pub fn hex(c: RGBColor) -> String {
     format!("#{:02x}{:02x}{:02x}", c.0, c.1, c.2)
 }
 
 /// Where the last plot was drawn, for the crosshair.
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct Frame {
+pub struct Frame {
     x_px: (f64, f64),
     y_px: (f64, f64),
     f_range: (f64, f64),
@@ -46,7 +46,7 @@ pub(crate) struct Frame {
 
 /// The curve under a pointer.
 #[derive(Debug, Clone, Copy, Serialize)]
-pub(crate) struct ProbeJs {
+pub struct ProbeJs {
     /// Frequency under the pointer, Hz.
     pub frequency_hz: f64,
     /// The curve's PSD there, in the curve's unit.
@@ -58,6 +58,7 @@ pub(crate) struct ProbeJs {
     /// Pixel position of the curve point (device pixels; `y` at the axis edge for a value
     /// outside the axis range).
     pub x: f64,
+    /// Pixel row of the curve point (device pixels).
     pub y: f64,
 }
 
@@ -73,7 +74,7 @@ impl Frame {
     }
 
     /// The curve value at the frequency under pixel column `x` (log-log interpolation).
-    pub(crate) fn probe(&self, curve: &Curve, x: f64) -> Option<ProbeJs> {
+    pub fn probe(&self, curve: &Curve, x: f64) -> Option<ProbeJs> {
         let (x0, x1) = self.x_px;
         if !(x >= x0 && x <= x1) {
             return None;
@@ -103,7 +104,7 @@ impl Frame {
 }
 
 /// `10 log10(psd)`, floored at −400 dB for zeros.
-pub(crate) fn to_db(psd: f64) -> f64 {
+pub fn to_db(psd: f64) -> f64 {
     if psd > 0.0 {
         10.0 * psd.log10()
     } else {
@@ -114,7 +115,7 @@ pub(crate) fn to_db(psd: f64) -> f64 {
 /// What a line of the main plot is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
-pub(crate) enum Role {
+pub enum Role {
     /// The model at the current parameters.
     Model,
     /// A measured station's PSD.
@@ -132,7 +133,7 @@ pub(crate) enum Role {
 /// The CSS `border-style` of a legend swatch.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
-pub(crate) enum SwatchStyle {
+pub enum SwatchStyle {
     /// A solid line.
     Solid,
     /// Dashes.
@@ -154,7 +155,7 @@ impl From<Dash> for SwatchStyle {
 /// An extra line on the PSD plot: a measured station, the model at a station's distance, a
 /// pin, a receiver or a record's Welch PSD.
 #[derive(Debug, Clone, PartialEq)]
-pub(crate) struct Series {
+pub struct Series {
     /// Legend text.
     pub label: String,
     /// Line colour.
@@ -172,7 +173,7 @@ pub(crate) struct Series {
 
 /// One line of the plot's legend, for the page.
 #[derive(Debug, Clone, PartialEq, Serialize)]
-pub(crate) struct LegendEntry {
+pub struct LegendEntry {
     /// Legend text.
     pub label: String,
     /// `#rrggbb`.
@@ -187,7 +188,7 @@ pub(crate) struct LegendEntry {
 
 impl LegendEntry {
     /// The entry of an extra line.
-    pub(crate) fn of(s: &Series) -> Self {
+    pub fn of(s: &Series) -> Self {
         Self {
             label: s.label.clone(),
             color: hex(s.color),
@@ -198,7 +199,7 @@ impl LegendEntry {
     }
 
     /// The current curve's entry, `model at a = … m`, that heads a legend.
-    pub(crate) fn model(label: String, a: f64) -> Self {
+    pub fn model(label: String, a: f64) -> Self {
         Self {
             label,
             color: hex(CURVE),
@@ -213,8 +214,8 @@ impl LegendEntry {
 /// with extra series, a legend names every line (`main_label` for `curve`), inside the plot
 /// in the corner its lines cross least. A curve below the axis range (8 decades under the
 /// top on log axes, 150 dB in dB mode) is cut there with a "below …" mark.
-pub(crate) fn draw(
-    canvas: &HtmlCanvasElement,
+pub fn draw(
+    canvas: &impl Surface,
     curve: &Curve,
     main_label: &str,
     extra: &[Series],
@@ -309,7 +310,7 @@ pub(crate) fn draw(
 }
 
 /// The `(frequency, psd)` points of a curve where the PSD is positive (drawable on log axes).
-pub(crate) fn positive_points(c: &Curve) -> Vec<(f64, f64)> {
+pub fn positive_points(c: &Curve) -> Vec<(f64, f64)> {
     c.frequency_hz
         .iter()
         .zip(&c.psd)

@@ -1,27 +1,46 @@
-//! The teaching panels: the stages of the chain (eqs. 7, 9, 10, 13 and Fig. 2), the
-//! wavenumber integrand of eq. (6) at a picked frequency with its Rayleigh, vehicle and
-//! roughness features, one-third-octave bands with criteria, ISO 8608 road classes.
-//! Each panel is drawn only when the page asks (an open panel), from the explorer's last model
-//! and curve: no ground integral is evaluated here.
+//! # groundvib-teach
+//!
+//! The teaching panels of the explorer, a wasm module of its own, loaded when a panel is
+//! first opened and run in a Web Worker: the stages of the chain (eqs. 7, 9, 10, 13 and
+//! Fig. 2), the wavenumber integrand of eq. (6) at a picked frequency with its Rayleigh,
+//! vehicle and roughness features, one-third-octave bands with criteria, the band RMS against
+//! distance, and a random record synthesised from the curve (its Welch PSD, CSV). Each plot is
+//! drawn on an `OffscreenCanvas` (the worker hands the page an `ImageBitmap`) from the state
+//! the page sets ([`Teach::set_state`]: the parameters, the options and the main curve as
+//! computed): no main-curve integral is evaluated here.
+//!
+//! ```js
+//! const t = new Teach();
+//! t.set_state(params, { quantity, spectrum, dpr, railway }, curve.frequency_hz, curve.psd);
+//! const info = t.draw_chain([c0, c1, c2, c3, c4], 8); // OffscreenCanvases
+//! ```
+
+#![forbid(unsafe_code)]
 
 use std::f64::consts::TAU;
 
+use groundvib_engine::analysis::{welch, Record, WelchOptions};
 use groundvib_engine::bands::{curve_band_rms, velocity_level_db, V_REF_ISO_M_S, V_REF_VDB_M_S};
-use groundvib_engine::criteria::{Criterion, Shape, CRITERIA};
+use groundvib_engine::criteria::{Criterion, Shape};
 use groundvib_engine::format::sig4;
 use groundvib_engine::ground::FeatureKind;
-use groundvib_engine::road::IsoClass;
+use groundvib_engine::railway::RailwayConfig;
+use groundvib_engine::synthesis::from_curve;
 use groundvib_engine::{Convention, Curve, Error, FrequencyGrid, Model, Quantity};
+use groundvib_wasm_shared::convert::{
+    self, canvas_error, option_error, options_from_js, params_from_js, state_error, to_js_error,
+};
+use groundvib_wasm_shared::limits::{check_picked_hz, MAX_RECORD_SAMPLES};
+use groundvib_wasm_shared::plot::{hex, SwatchStyle};
+use groundvib_wasm_shared::small::{
+    self, Bars, Dash, Legend, Line, Marker, PlacedText, Plan, Small,
+};
+use groundvib_wasm_shared::stage::Stage;
+use groundvib_wasm_shared::Options;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
-use web_sys::HtmlCanvasElement;
-
-use crate::convert::{self, canvas_error, option_error, state_error, to_js_error};
-use crate::limits::check_picked_hz;
-use crate::plot::SwatchStyle;
-use crate::small::{self, Bars, Dash, Legend, Line, Marker, PlacedText, Plan, Small};
-use crate::Explorer;
+use web_sys::OffscreenCanvas;
 
 /// Frequencies of the chain's stage plots.
 const CHAIN_POINTS: usize = 160;
@@ -170,64 +189,10 @@ struct BandsJs {
     axes_velocity: Option<AxesJs>,
 }
 
-#[derive(Serialize)]
-struct CriterionJs {
-    id: &'static str,
-    label: &'static str,
-    vdb: f64,
-    shape: Shape,
-    source: &'static str,
-    group: &'static str,
-}
-
-#[derive(Serialize)]
-struct RoadClassJs {
-    letter: String,
-    gd_n0: f64,
-    s_y0: f64,
-}
-
-/// The published criteria the band panel can overlay: `[{id, label, vdb, shape, source,
-/// group}]` (`shape`: `"iso2631" | "flat" | "overall"`). `group` is the heading to list the
-/// entry under, one of three texts in this order: `"Band criteria (FTA 2018 Table 6-8 and
-/// ISO 2631-2)"` (band curves for people in buildings), `"Vibration-sensitive equipment (VC
-/// curves, FTA 2018 Table 6-8)"` and `"Overall levels (FTA 2018 Table 6-3)"`; entries of one
-/// group are consecutive.
-#[wasm_bindgen]
-pub fn criteria() -> JsValue {
-    let list: Vec<CriterionJs> = CRITERIA
+fn canvases(list: &js_sys::Array, n: usize) -> Result<Vec<OffscreenCanvas>, JsValue> {
+    let out: Vec<OffscreenCanvas> = list
         .iter()
-        .map(|c| CriterionJs {
-            id: c.id,
-            label: c.label,
-            vdb: c.vdb,
-            shape: c.shape,
-            source: c.source,
-            group: c.group,
-        })
-        .collect();
-    convert::to_js(&list)
-}
-
-/// ISO 8608 road classes A–H: `[{letter, gd_n0, s_y0}]` (class-mean `G_d(n0)` in m³ and this
-/// model's `S_y0` in m³/rad, with `n = 2`, `gamma0 = 1`).
-#[wasm_bindgen]
-pub fn road_classes() -> JsValue {
-    let list: Vec<RoadClassJs> = IsoClass::ALL
-        .iter()
-        .map(|c| RoadClassJs {
-            letter: c.letter().to_string(),
-            gd_n0: c.gd_n0(),
-            s_y0: c.s_y0(),
-        })
-        .collect();
-    convert::to_js(&list)
-}
-
-fn canvases(list: &js_sys::Array, n: usize) -> Result<Vec<HtmlCanvasElement>, JsValue> {
-    let out: Vec<HtmlCanvasElement> = list
-        .iter()
-        .filter_map(|c| c.dyn_into::<HtmlCanvasElement>().ok())
+        .filter_map(|c| c.dyn_into::<OffscreenCanvas>().ok())
         .collect();
     if out.len() == n {
         Ok(out)
@@ -262,86 +227,322 @@ fn range_text(points: &[(f64, f64)]) -> String {
 /// Criterion line colours and patterns, in the order the page lists the checked ones.
 const CRITERION_STYLE: [(plotters::style::RGBColor, small::Dash); 6] = small::LINE_STYLES;
 
-/// The stages of the chain panel, in order.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub(crate) enum Stage {
-    /// Road roughness, or the track irregularity (eq. 7).
-    Road,
-    /// The vehicle's response (Fig. 2).
-    Vehicle,
-    /// The axle-mass spectrum (eq. 9), or the trains'.
-    Mass,
-    /// The load at one road point (eq. 10 at γ = 0).
-    Load,
-    /// The half-space response (eq. 13).
-    Halfspace,
+/// The stage's value at angular frequency `w`.
+fn value(stage: Stage, model: &Model, w: f64) -> f64 {
+    let beta = w / model.traffic().v;
+    match stage {
+        Stage::Road => model.road().psd(beta),
+        Stage::Vehicle => model.vehicle().accel_gain_sq(w),
+        Stage::Mass => model.mass_psd(beta),
+        Stage::Load => model.load_psd(0.0, w),
+        Stage::Halfspace => model
+            .halfspace()
+            .frf_literal(model.params().values().a, w)
+            .norm_sqr(),
+    }
 }
 
-impl Stage {
-    /// Every stage, in the order of the panel (and of the canvases of `draw_chain`).
-    pub(crate) const ALL: [Stage; 5] = [
-        Stage::Road,
-        Stage::Vehicle,
-        Stage::Mass,
-        Stage::Load,
-        Stage::Halfspace,
-    ];
+/// What the panels draw from: the last state the page set.
+struct State {
+    model: Model,
+    railway: Option<RailwayConfig>,
+    options: Options,
+    curve: Curve,
+}
 
-    /// `(title, y axis, explanation)` in road mode.
-    fn texts(self) -> (&'static str, &'static str, &'static str) {
-        match self {
-            Stage::Road => (
-                "Road roughness S_yy(β), β = ω/v (eq. 7)",
-                "S_yy (m³/rad)",
-                "The road profile's spectrum S_yy(β) = S_y0 (β/γ0)^(−n), read at the wavenumber β = ω/v that a vehicle at speed v turns into the frequency ω.",
-            ),
-            Stage::Vehicle => (
-                "Vehicle response |H_z̈y(ω)|² (Fig. 2)",
-                "|H|² (1/s⁴)",
-                "How strongly the two-mass vehicle turns road height into axle acceleration; the peaks are its coupled modes (body bounce and wheel hop, marked).",
-            ),
-            Stage::Mass => (
-                "Axle-mass spectrum S_mm(β), β = ω/v (eq. 9)",
-                "S_mm (kg²/m)",
-                "The random Poisson stream of axles of mean spacing u0: its spectrum of mass along the road, with the tyre-patch sinc roll-off.",
-            ),
-            Stage::Load => (
-                "Load spectrum S_pp(0, ω) = S_mm(ω/v) S_z̈z̈(ω/v)/v (eq. 10)",
-                "S_pp (N²·s/m)",
-                "The dynamic force of the moving axles seen at one road point (wavenumber γ = 0): axle masses times vehicle accelerations.",
-            ),
-            Stage::Halfspace => (
-                "Half-space response |H(a, ω)|² (eq. 13)",
-                "|H|² ((m/N)²)",
-                "Displacement at the receiver distance a per unit harmonic point force on the damped half-space (Rayleigh waves only).",
-            ),
-        }
-    }
+/// A synthesised record and its Welch PSD (one-sided per Hz, in the record's quantity).
+struct Synth {
+    record: Record,
+    quantity: Quantity,
+    seed: u64,
+    welch_hz: Vec<f64>,
+    welch_psd: Vec<f64>,
+}
 
-    /// The stage's value at angular frequency `w`.
-    fn value(self, model: &Model, w: f64) -> f64 {
-        let beta = w / model.traffic().v;
-        match self {
-            Stage::Road => model.road().psd(beta),
-            Stage::Vehicle => model.vehicle().accel_gain_sq(w),
-            Stage::Mass => model.mass_psd(beta),
-            Stage::Load => model.load_psd(0.0, w),
-            Stage::Halfspace => model
-                .halfspace()
-                .frf_literal(model.params().values().a, w)
-                .norm_sqr(),
-        }
-    }
+/// Seconds of a record plotted.
+const RECORD_PLOT_S: f64 = 5.0;
 
-    /// Whether the stage carries the trains' lines (mass and load), which need the fine grid.
-    fn has_lines(self) -> bool {
-        matches!(self, Stage::Mass | Stage::Load)
+/// The teaching panels' drawer: the state of the last drawing of the main plot, and the last
+/// random record.
+#[wasm_bindgen]
+pub struct Teach {
+    state: Option<State>,
+    synth: Option<Synth>,
+}
+
+impl Default for Teach {
+    fn default() -> Self {
+        Self::new()
     }
+}
+
+#[derive(Serialize)]
+struct SynthJs {
+    samples: usize,
+    sample_rate_hz: f64,
+    duration_s: f64,
+    seed: u64,
+    quantity: Quantity,
+    unit: &'static str,
+    rms: f64,
+    /// RMS of the curve over the part of its band below the Nyquist frequency.
+    expected_rms: f64,
+    nyquist_hz: f64,
+    /// Whether the curve reaches above the Nyquist frequency (that part is left out).
+    cut: bool,
+    welch_segment: usize,
+    welch_averages: usize,
+    aria: String,
 }
 
 #[wasm_bindgen]
-impl Explorer {
+impl Teach {
+    /// A drawer without a state.
+    #[wasm_bindgen(constructor)]
+    pub fn new() -> Teach {
+        console_error_panic_hook::set_once();
+        Teach {
+            state: None,
+            synth: None,
+        }
+    }
+
+    /// The state the panels draw: `params` and `options` as drawn on the main plot (as for
+    /// `Explorer.update`: `{quantity, spectrum, dpr, railway, ...}`) and the main curve as
+    /// computed (`frequency_hz`, `psd` in the options' quantity and convention).
+    ///
+    /// # Errors
+    /// A JS `Error` naming the bad key, or (key `curve`) for a curve of fewer than two
+    /// frequencies or arrays of different lengths.
+    pub fn set_state(
+        &mut self,
+        params: JsValue,
+        options: JsValue,
+        frequency_hz: Vec<f64>,
+        psd: Vec<f64>,
+    ) -> Result<(), JsValue> {
+        let p = params_from_js(&params)?;
+        let (options, railway) = options_from_js(&options).map_err(to_js_error)?;
+        if frequency_hz.len() < 2 || frequency_hz.len() != psd.len() {
+            return Err(to_js_error(option_error(
+                "curve",
+                format!(
+                    "{} frequencies and {} PSD values: at least two of each, as many",
+                    frequency_hz.len(),
+                    psd.len()
+                ),
+            )));
+        }
+        let model = match &railway {
+            Some(r) => Model::railway(&p, &r.build(&p).map_err(to_js_error)?),
+            None => Model::new(&p),
+        };
+        let n = frequency_hz.len();
+        let curve = Curve {
+            frequency_hz,
+            psd,
+            unit: options.spectrum.unit(options.quantity),
+            quantity: options.quantity,
+            convention: options.spectrum,
+            evaluations: vec![0; n],
+            converged: true,
+            cell_averaged: railway.is_some(),
+        };
+        self.state = Some(State {
+            model,
+            railway,
+            options,
+            curve,
+        });
+        Ok(())
+    }
+
+    /// A random record of `duration_s × sample_rate_hz` samples (rounded up to even) whose
+    /// one-sided PSD is the state's curve (engine `from_curve`, seeded), its Welch PSD (Hann,
+    /// 1024-sample segments, half overlap) kept for the plot overlay ([`Teach::record_welch`]),
+    /// and its first seconds drawn on `canvas`. Returns `{samples, sample_rate_hz,
+    /// duration_s, seed, quantity, unit, rms, expected_rms, nyquist_hz, cut, welch_segment,
+    /// welch_averages, aria}`.
+    ///
+    /// # Errors
+    /// A JS `Error` without a state, for a seed that is not a whole number in `0..=2^53`, a
+    /// non-positive duration or rate, a record longer than `MAX_RECORD_SAMPLES`, or if the
+    /// canvas cannot be drawn on.
+    pub fn synthesize(
+        &mut self,
+        seed: f64,
+        duration_s: f64,
+        sample_rate_hz: f64,
+        canvas: OffscreenCanvas,
+    ) -> Result<JsValue, JsValue> {
+        let s = self
+            .state
+            .as_ref()
+            .ok_or_else(|| state_error("no curve yet"))?;
+        let bad = |key: &str, message: String| to_js_error(option_error(key, message));
+        if !(seed.is_finite() && seed >= 0.0 && seed.fract() == 0.0 && seed <= 2f64.powi(53)) {
+            return Err(bad(
+                "synth.seed",
+                format!("seed {seed} must be a whole number from 0 to 2^53"),
+            ));
+        }
+        if !(duration_s.is_finite() && duration_s > 0.0) {
+            return Err(bad(
+                "synth.duration_s",
+                format!("duration {duration_s} s must be positive"),
+            ));
+        }
+        if !(sample_rate_hz.is_finite() && sample_rate_hz > 0.0) {
+            return Err(bad(
+                "synth.sample_rate_hz",
+                format!("sample rate {sample_rate_hz} Hz must be positive"),
+            ));
+        }
+        let n_exact = (duration_s * sample_rate_hz).round();
+        if n_exact > MAX_RECORD_SAMPLES as f64 {
+            return Err(bad(
+                "synth.duration_s",
+                format!("{n_exact} samples: at most {MAX_RECORD_SAMPLES} (shorten the duration or lower the rate)"),
+            ));
+        }
+        let mut n = n_exact as usize;
+        n += n % 2;
+        let seed = seed as u64;
+        let record = from_curve(&s.curve, sample_rate_hz, n, seed).map_err(to_js_error)?;
+        let spectrum = welch(&record, &WelchOptions::default()).map_err(to_js_error)?;
+        let quantity = s.curve.quantity;
+        let f = &s.curve.frequency_hz;
+        let nyquist = sample_rate_hz / 2.0;
+        let (f0, f1) = (f[0], f[f.len() - 1]);
+        let expected_rms = if f0 < nyquist {
+            s.curve.band_rms(f0, f1.min(nyquist))
+        } else {
+            0.0
+        };
+        let samples = record.samples();
+        let rms = (samples.iter().map(|x| x * x).sum::<f64>() / samples.len() as f64).sqrt();
+        let shown = ((RECORD_PLOT_S * sample_rate_hz).ceil() as usize).clamp(2, samples.len());
+        let unit = quantity.unit();
+        let mut plot = Small::new(
+            &format!(
+                "Random record, seed {seed}: first {} s",
+                sig4(shown as f64 / sample_rate_hz)
+            ),
+            "Time (s)",
+            &format!("{quantity:?} ({})", unit.replace("^2", "²")).to_lowercase(),
+            (0.0, (shown - 1) as f64 / sample_rate_hz),
+        );
+        plot.x_log = false;
+        plot.y_log = false;
+        plot.dpr = s.options.dpr;
+        plot.lines.push(Line {
+            label: "record".into(),
+            color: small::BLUE,
+            dash: Dash::Solid,
+            width: 1.0,
+            points: samples[..shown]
+                .iter()
+                .enumerate()
+                .map(|(i, x)| (i as f64 / sample_rate_hz, *x))
+                .collect(),
+        });
+        small::draw(&canvas, &plot).map_err(canvas_error)?;
+        let out = SynthJs {
+            samples: n,
+            sample_rate_hz,
+            duration_s: n as f64 / sample_rate_hz,
+            seed,
+            quantity,
+            unit,
+            rms,
+            expected_rms,
+            nyquist_hz: nyquist,
+            cut: f1 > nyquist,
+            welch_segment: spectrum.segment,
+            welch_averages: spectrum.averages,
+            aria: format!(
+                "Random {} record against time, first {} s of {} s at {} Hz, seed {seed}; RMS {} {unit}",
+                format!("{quantity:?}").to_lowercase(),
+                sig4(shown as f64 / sample_rate_hz),
+                sig4(n as f64 / sample_rate_hz),
+                sig4(sample_rate_hz),
+                sig4(rms)
+            ),
+        };
+        self.synth = Some(Synth {
+            record,
+            quantity,
+            seed,
+            welch_hz: spectrum.frequency_hz,
+            welch_psd: spectrum.psd,
+        });
+        Ok(convert::to_js(&out))
+    }
+
+    /// The last record's Welch PSD for the main plot's overlay: `{frequency_hz, psd,
+    /// quantity, seed}` (one-sided per Hz, in the record's quantity), or `null` without a
+    /// record.
+    pub fn record_welch(&self) -> JsValue {
+        #[derive(Serialize)]
+        struct Out<'a> {
+            frequency_hz: &'a [f64],
+            psd: &'a [f64],
+            quantity: &'static str,
+            seed: u64,
+        }
+        self.synth.as_ref().map_or(JsValue::NULL, |s| {
+            convert::to_js(&Out {
+                frequency_hz: &s.welch_hz,
+                psd: &s.welch_psd,
+                quantity: s.quantity.name(),
+                seed: s.seed,
+            })
+        })
+    }
+
+    /// The record as CSV text, `time_s,<quantity> [<unit>]` then one row per sample, or
+    /// `null` without a record.
+    pub fn record_csv(&self) -> Option<String> {
+        let s = self.synth.as_ref()?;
+        Some(record_csv(&s.record, s.quantity))
+    }
+
+    /// The record's samples (in its quantity's unit) and rate, for the page's WAV writer
+    /// (web/wav.js): `{samples: Float64Array, sample_rate_hz}`, or `null` without a record.
+    pub fn record_samples(&self) -> JsValue {
+        let Some(s) = self.synth.as_ref() else {
+            return JsValue::NULL;
+        };
+        let o = js_sys::Object::new();
+        let _ = js_sys::Reflect::set(
+            &o,
+            &"samples".into(),
+            &js_sys::Float64Array::from(s.record.samples()).into(),
+        );
+        let _ = js_sys::Reflect::set(
+            &o,
+            &"sample_rate_hz".into(),
+            &s.record.sample_rate_hz().into(),
+        );
+        o.into()
+    }
+}
+
+/// CSV text of a record: header `time_s,<quantity> [<unit>]`, then `t,x` rows.
+fn record_csv(record: &Record, quantity: Quantity) -> String {
+    use std::fmt::Write as _;
+    let fs = record.sample_rate_hz();
+    let name = format!("{quantity:?}").to_lowercase();
+    let mut out = String::with_capacity(record.len() * 24 + 40);
+    let _ = writeln!(out, "time_s,{name} [{}]", quantity.unit());
+    for (i, x) in record.samples().iter().enumerate() {
+        let _ = writeln!(out, "{},{x:e}", i as f64 / fs);
+    }
+    out
+}
+
+#[wasm_bindgen]
+impl Teach {
     /// Draw the chain's stages on five canvases (road, vehicle, mass, load, half-space), on
     /// the last update's frequency band, with the coupled vehicle modes and `picked_hz`
     /// marked. Returns `{stages: [{id, title, explanation, aria, axes}], modes_hz,
@@ -376,7 +577,7 @@ impl Explorer {
             };
             grid.hz()
                 .iter()
-                .map(|&fr| (fr, stage.value(&s.model, TAU * fr)))
+                .map(|&fr| (fr, value(stage, &s.model, TAU * fr)))
                 .collect()
         });
         let mut series = series;
@@ -477,7 +678,7 @@ impl Explorer {
     /// # Errors
     /// A JS `Error` without a curve, for a frequency that is not finite and positive (or
     /// above the engine's range), or if the canvas cannot be drawn on.
-    pub fn draw_integrand(&self, canvas: HtmlCanvasElement, f_hz: f64) -> Result<JsValue, JsValue> {
+    pub fn draw_integrand(&self, canvas: OffscreenCanvas, f_hz: f64) -> Result<JsValue, JsValue> {
         let s = self
             .state
             .as_ref()
@@ -529,7 +730,7 @@ impl Explorer {
     ///
     /// # Errors
     /// A JS `Error` without a curve, or if the canvas cannot be drawn on.
-    pub fn draw_distance(&self, canvas: HtmlCanvasElement) -> Result<JsValue, JsValue> {
+    pub fn draw_distance(&self, canvas: OffscreenCanvas) -> Result<JsValue, JsValue> {
         let s = self
             .state
             .as_ref()
@@ -650,8 +851,8 @@ impl Explorer {
     /// cannot be drawn on.
     pub fn draw_bands(
         &self,
-        acceleration: HtmlCanvasElement,
-        velocity: HtmlCanvasElement,
+        acceleration: OffscreenCanvas,
+        velocity: OffscreenCanvas,
         criteria: js_sys::Array,
     ) -> Result<JsValue, JsValue> {
         let s = self
@@ -913,7 +1114,7 @@ fn bands(curve: &Curve, ids: &[String]) -> Result<BandsJs, Error> {
             vdb: c.vdb,
             margin_db,
             at_hz,
-            color: style.map_or_else(String::new, |s| crate::plot::hex(s.0)),
+            color: style.map_or_else(String::new, |s| hex(s.0)),
             dash: style.map(|s| s.1.into()),
         });
     }
@@ -1014,5 +1215,19 @@ mod tests {
             r.js.trapezoid
         );
         assert!(integrand(&m, 0.0).is_err() && integrand(&m, f64::NAN).is_err());
+    }
+
+    #[test]
+    fn csv_has_a_header_and_one_row_per_sample() {
+        let mut x = vec![0.0; 16];
+        x[1] = -1e-3;
+        let r = Record::new(x, 4.0).unwrap();
+        let csv = record_csv(&r, Quantity::Acceleration);
+        let lines: Vec<&str> = csv.lines().collect();
+        assert_eq!(lines[0], "time_s,acceleration [m/s^2]");
+        assert_eq!(lines.len(), 17);
+        assert_eq!(lines[2], "0.25,-1e-3");
+        let back: f64 = lines[2].split(',').nth(1).unwrap().parse().unwrap();
+        assert_eq!(back, -1e-3);
     }
 }

@@ -1,18 +1,18 @@
 //! The small plots of the "Measured data" panel, drawn on canvases at device-pixel
-//! resolution with the explorer's plot layout ([`crate::small`]: numbered axes, 12-px fonts
+//! resolution with the explorer's plot layout ([`groundvib_wasm_shared::small`]: numbered axes, 12-px fonts
 //! and more, legends above the plot area): the records (min/max per pixel column), the
 //! cross-correlation of each pair with its picked lag, and the coherence of each pair.
 
-use crate::backend::FastCanvas;
 use groundvib_engine::format::sig4;
 use groundvib_engine::site::SiteAnalysis;
 use groundvib_engine::table::TimeSeries;
+use groundvib_wasm_shared::canvas::Canvas2d;
 use plotters::prelude::*;
-use web_sys::HtmlCanvasElement;
+use web_sys::OffscreenCanvas;
 
-use crate::measured::envelope;
-use crate::plot::station_color;
-use crate::small::{self, Area, Bars, Dash, Legend, Line, Marker, Small};
+use crate::envelope;
+use groundvib_wasm_shared::plot::station_color;
+use groundvib_wasm_shared::small::{self, Area, Bars, Dash, Legend, Line, Marker, Small};
 
 /// Pair colours: the Okabe–Ito palette from blue on.
 const PAIR_COLORS: [RGBColor; 6] = [
@@ -24,8 +24,8 @@ const PAIR_COLORS: [RGBColor; 6] = [
     RGBColor(86, 180, 233),
 ];
 
-fn root(canvas: &HtmlCanvasElement) -> Result<Area, String> {
-    let backend = FastCanvas::new(canvas).ok_or("no 2-D context on the canvas")?;
+fn root(canvas: &OffscreenCanvas) -> Result<Area, String> {
+    let backend = Canvas2d::new(canvas).ok_or("no 2-D context on the canvas")?;
     let root = backend.into_drawing_area();
     root.fill(&WHITE).map_err(|e| e.to_string())?;
     Ok(root)
@@ -58,7 +58,7 @@ fn linear(x_desc: &str, y_desc: &str, x: (f64, f64), y: (f64, f64), dpr: f64) ->
 /// The records, one strip per column, the time axis numbered under the last; each strip's
 /// station and unit in its top-left corner.
 pub(crate) fn records(
-    canvas: &HtmlCanvasElement,
+    canvas: &OffscreenCanvas,
     ts: &TimeSeries,
     unit: &str,
     dpr: f64,
@@ -155,7 +155,7 @@ pub(crate) fn records(
 /// Cross-correlation coefficient of each pair against the lag, the picked lag dashed; the
 /// legend (pairs with their lag and peak) above the plot.
 pub(crate) fn correlation(
-    canvas: &HtmlCanvasElement,
+    canvas: &OffscreenCanvas,
     a: &SiteAnalysis,
     dpr: f64,
 ) -> Result<(), String> {
@@ -217,7 +217,7 @@ pub(crate) fn correlation(
 
 /// Coherence of each pair against frequency, the analysis band shaded; the legend above.
 pub(crate) fn coherence(
-    canvas: &HtmlCanvasElement,
+    canvas: &OffscreenCanvas,
     a: &SiteAnalysis,
     band_hz: (f64, f64),
     dpr: f64,
@@ -261,7 +261,7 @@ pub(crate) fn coherence(
     draw_alone(canvas, &p)
 }
 
-fn draw_alone(canvas: &HtmlCanvasElement, p: &Small) -> Result<(), String> {
+fn draw_alone(canvas: &OffscreenCanvas, p: &Small) -> Result<(), String> {
     small::draw(canvas, p).map(|_| ())
 }
 

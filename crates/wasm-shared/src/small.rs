@@ -16,27 +16,32 @@
 //! * a legend above the plot area ([`Legend::Above`]: it cannot cover a line or a bar), or
 //!   inside it in the corner its lines cross least ([`Legend::Inside`]).
 
-use crate::backend::FastCanvas;
+use crate::canvas::{Canvas2d, Surface};
 use plotters::coord::Shift;
 use plotters::element::{DashedPathElement, Polygon};
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use plotters::style::FontTransform;
 use serde::Serialize;
-use web_sys::HtmlCanvasElement;
 
 /// The Okabe–Ito palette (yellow left out: hard to see on white).
-pub(crate) const BLUE: RGBColor = RGBColor(0, 114, 178);
-pub(crate) const VERMILLION: RGBColor = RGBColor(213, 94, 0);
-pub(crate) const GREEN: RGBColor = RGBColor(0, 158, 115);
-pub(crate) const PURPLE: RGBColor = RGBColor(204, 121, 167);
-pub(crate) const ORANGE: RGBColor = RGBColor(230, 159, 0);
-pub(crate) const SKY: RGBColor = RGBColor(86, 180, 233);
-pub(crate) const BLACK_OI: RGBColor = RGBColor(0, 0, 0);
+pub const BLUE: RGBColor = RGBColor(0, 114, 178);
+/// Vermillion.
+pub const VERMILLION: RGBColor = RGBColor(213, 94, 0);
+/// Bluish green.
+pub const GREEN: RGBColor = RGBColor(0, 158, 115);
+/// Reddish purple.
+pub const PURPLE: RGBColor = RGBColor(204, 121, 167);
+/// Orange.
+pub const ORANGE: RGBColor = RGBColor(230, 159, 0);
+/// Sky blue.
+pub const SKY: RGBColor = RGBColor(86, 180, 233);
+/// Black.
+pub const BLACK_OI: RGBColor = RGBColor(0, 0, 0);
 
 /// Colours and dash patterns of the extra lines of a plot (pins, criteria), in order: each
 /// colour once, and no two neighbours with the same pattern.
-pub(crate) const LINE_STYLES: [(RGBColor, Dash); 6] = [
+pub const LINE_STYLES: [(RGBColor, Dash); 6] = [
     (VERMILLION, Dash::Dashed),
     (GREEN, Dash::Dotted),
     (PURPLE, Dash::Long),
@@ -46,20 +51,24 @@ pub(crate) const LINE_STYLES: [(RGBColor, Dash); 6] = [
 ];
 
 /// Smallest font of any plot text, CSS pixels.
-pub(crate) const MIN_FONT_PX: f64 = 12.0;
+pub const MIN_FONT_PX: f64 = 12.0;
 
 /// Line pattern.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Dash {
+pub enum Dash {
+    /// A solid line.
     Solid,
+    /// Dashes.
     Dashed,
+    /// Dots.
     Dotted,
+    /// Long dashes.
     Long,
 }
 
 impl Dash {
     /// `(dash, gap)` in CSS pixels (`None`: solid).
-    pub(crate) fn pattern(self) -> Option<(f64, f64)> {
+    pub fn pattern(self) -> Option<(f64, f64)> {
         match self {
             Dash::Solid => None,
             Dash::Dashed => Some((6.0, 4.0)),
@@ -70,26 +79,38 @@ impl Dash {
 }
 
 /// A line of a plot.
-pub(crate) struct Line {
+pub struct Line {
+    /// Legend text.
     pub label: String,
+    /// Colour.
     pub color: RGBColor,
+    /// Pattern.
     pub dash: Dash,
+    /// Width, CSS pixels.
     pub width: f64,
+    /// The points `(x, y)` in data units.
     pub points: Vec<(f64, f64)>,
 }
 
 /// A vertical marker line at `x`, labelled above the plot area.
-pub(crate) struct Marker {
+pub struct Marker {
+    /// Where, in x data units.
     pub x: f64,
+    /// Label above the plot area (empty: none).
     pub label: String,
+    /// Colour.
     pub color: RGBColor,
+    /// Pattern.
     pub dash: Dash,
 }
 
 /// Bars `(x_lo, x_hi, value)` drawn up from the bottom of the plot.
-pub(crate) struct Bars {
+pub struct Bars {
+    /// Legend text.
     pub label: String,
+    /// Fill colour.
     pub color: RGBColor,
+    /// The bars `(x_lo, x_hi, value)`.
     pub bars: Vec<(f64, f64, f64)>,
     /// Opacity of the fill; below 0.3 a shading without edges.
     pub alpha: f64,
@@ -97,7 +118,7 @@ pub(crate) struct Bars {
 
 /// Where a plot's legend goes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Legend {
+pub enum Legend {
     /// No legend.
     None,
     /// Above the plot area, entries flowing in rows: it covers nothing.
@@ -107,11 +128,16 @@ pub(crate) enum Legend {
 }
 
 /// A plot.
-pub(crate) struct Small {
+pub struct Small {
+    /// Title above the plot (empty: none).
     pub title: String,
+    /// Description of the x axis.
     pub x_desc: String,
+    /// Description of the y axis.
     pub y_desc: String,
+    /// Log x axis.
     pub x_log: bool,
+    /// Log y axis.
     pub y_log: bool,
     /// Lowest value shown on a log y axis, relative to the largest (e.g. `1e-8`); lower
     /// values are cut off with a "below" mark.
@@ -120,12 +146,17 @@ pub(crate) struct Small {
     pub y_fixed: Option<(f64, f64)>,
     /// Unit appended to the "below …" text (e.g. `" dB"`).
     pub y_unit: String,
+    /// The x range.
     pub x_range: (f64, f64),
+    /// Lines, drawn in order.
     pub lines: Vec<Line>,
+    /// Vertical markers.
     pub markers: Vec<Marker>,
+    /// Bars, drawn under the lines.
     pub bars: Option<Bars>,
     /// The legend of the lines and bars (drawn when there are at least two).
     pub legend: Legend,
+    /// Device pixel ratio (fonts and line widths scale with it).
     pub dpr: f64,
     /// Tick, axis and label font, CSS pixels (at least [`MIN_FONT_PX`]).
     pub font_px: f64,
@@ -138,7 +169,7 @@ pub(crate) struct Small {
 
 impl Small {
     /// An empty plot over `x_range`.
-    pub(crate) fn new(title: &str, x_desc: &str, y_desc: &str, x_range: (f64, f64)) -> Self {
+    pub fn new(title: &str, x_desc: &str, y_desc: &str, x_range: (f64, f64)) -> Self {
         Self {
             title: title.into(),
             x_desc: x_desc.into(),
@@ -162,7 +193,7 @@ impl Small {
 
     /// The y range: positive (log axis) and finite values of the lines and bars, widened to
     /// round numbers (1, 2 or 5 times a power of ten on a log axis).
-    pub(crate) fn y_range(&self) -> (f64, f64) {
+    pub fn y_range(&self) -> (f64, f64) {
         if let Some(r) = self.y_fixed {
             return r;
         }
@@ -203,7 +234,7 @@ impl Small {
 // ---- numbers ----------------------------------------------------------------------------
 
 /// `e` in superscript digits, with a superscript minus: `-8` → `⁻⁸`.
-pub(crate) fn superscript(e: i32) -> String {
+pub fn superscript(e: i32) -> String {
     e.to_string()
         .chars()
         .map(|c| match c {
@@ -274,7 +305,7 @@ fn is_plain(v: f64) -> bool {
 /// One number as a tick label: plain decimals (up to four significant digits) for
 /// `0.001 ≤ |v| < 10⁴`, otherwise `10⁻⁸`, `2×10⁻⁸`, `1.5×10⁵` (Unicode superscripts and
 /// minus signs, never `1e-8`).
-pub(crate) fn format_tick(v: f64) -> String {
+pub fn format_tick(v: f64) -> String {
     if v == 0.0 {
         "0".into()
     } else if !v.is_finite() {
@@ -290,7 +321,7 @@ pub(crate) fn format_tick(v: f64) -> String {
 /// The labels of the ticks `values` of one axis, in one style: plain decimals when every
 /// value is between 0.001 and 10⁴, otherwise every value as a power of ten (`10²`, `10⁰`,
 /// `5×10⁻³`). `step` is a linear axis' tick step (sets the decimals), `None` on a log axis.
-pub(crate) fn tick_labels(values: &[f64], step: Option<f64>) -> Vec<String> {
+pub fn tick_labels(values: &[f64], step: Option<f64>) -> Vec<String> {
     let all_plain = values.iter().all(|v| is_plain(*v));
     let exp = |v: f64| v.abs().log10().floor() as i32;
     values
@@ -310,7 +341,7 @@ pub(crate) fn tick_labels(values: &[f64], step: Option<f64>) -> Vec<String> {
 }
 
 /// The smallest 1, 2 or 5 times a power of ten at or above `v > 0`.
-pub(crate) fn nice_up(v: f64) -> f64 {
+pub fn nice_up(v: f64) -> f64 {
     let p = 10f64.powf(v.log10().floor());
     [1.0, 2.0, 5.0, 10.0]
         .into_iter()
@@ -320,7 +351,7 @@ pub(crate) fn nice_up(v: f64) -> f64 {
 }
 
 /// The largest 1, 2 or 5 times a power of ten at or below `v > 0`.
-pub(crate) fn nice_down(v: f64) -> f64 {
+pub fn nice_down(v: f64) -> f64 {
     let p = 10f64.powf(v.log10().floor());
     [5.0, 2.0, 1.0]
         .into_iter()
@@ -331,16 +362,18 @@ pub(crate) fn nice_down(v: f64) -> f64 {
 
 /// A tick of an axis.
 #[derive(Debug, Clone, PartialEq)]
-pub(crate) struct Tick {
+pub struct Tick {
+    /// Where, in data units.
     pub value: f64,
     /// A grid line drawn darker (and, with a label, a numbered tick).
     pub major: bool,
+    /// The number written at the tick, if any.
     pub label: Option<String>,
 }
 
 /// Ticks of a linear axis `lo..hi`: steps of 1, 2 or 5 times a power of ten, at most
 /// `max_labels` of them (at least two).
-pub(crate) fn linear_ticks(lo: f64, hi: f64, max_labels: usize) -> Vec<Tick> {
+pub fn linear_ticks(lo: f64, hi: f64, max_labels: usize) -> Vec<Tick> {
     let span = hi - lo;
     if !(span > 0.0 && span.is_finite()) {
         return Vec::new();
@@ -388,7 +421,7 @@ pub(crate) fn linear_ticks(lo: f64, hi: f64, max_labels: usize) -> Vec<Tick> {
 /// however narrow the range): the powers of ten, every `k`-th numbered when there are many;
 /// on less than two decades also 2× and 5×; on a range holding fewer than two of those, every
 /// integer multiple of the power of ten; narrower still, linear steps.
-pub(crate) fn log_ticks(lo: f64, hi: f64, max_labels: usize) -> Vec<Tick> {
+pub fn log_ticks(lo: f64, hi: f64, max_labels: usize) -> Vec<Tick> {
     if !(lo > 0.0 && hi > lo && hi.is_finite()) {
         return Vec::new();
     }
@@ -486,15 +519,20 @@ pub(crate) fn log_ticks(lo: f64, hi: f64, max_labels: usize) -> Vec<Tick> {
 
 /// A rectangle in device pixels (`x0 < x1`, `y0 < y1`, y down).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub(crate) struct Rect {
+pub struct Rect {
+    /// Left.
     pub x0: f64,
+    /// Top.
     pub y0: f64,
+    /// Right.
     pub x1: f64,
+    /// Bottom.
     pub y1: f64,
 }
 
 impl Rect {
-    pub(crate) fn new(x0: f64, y0: f64, w: f64, h: f64) -> Self {
+    /// The rectangle at `(x0, y0)` of width `w` and height `h`.
+    pub fn new(x0: f64, y0: f64, w: f64, h: f64) -> Self {
         Self {
             x0,
             y0,
@@ -502,18 +540,20 @@ impl Rect {
             y1: y0 + h,
         }
     }
-    pub(crate) fn w(&self) -> f64 {
+    /// Width.
+    pub fn w(&self) -> f64 {
         self.x1 - self.x0
     }
-    pub(crate) fn h(&self) -> f64 {
+    /// Height.
+    pub fn h(&self) -> f64 {
         self.y1 - self.y0
     }
     /// Whether the interiors of `self` and `o` meet.
-    pub(crate) fn intersects(&self, o: &Rect) -> bool {
+    pub fn intersects(&self, o: &Rect) -> bool {
         self.x0 < o.x1 && o.x0 < self.x1 && self.y0 < o.y1 && o.y0 < self.y1
     }
     /// Whether `self` lies within `o` (a half-pixel of rounding allowed).
-    pub(crate) fn within(&self, o: &Rect) -> bool {
+    pub fn within(&self, o: &Rect) -> bool {
         self.x0 >= o.x0 - 0.5
             && self.x1 <= o.x1 + 0.5
             && self.y0 >= o.y0 - 0.5
@@ -537,16 +577,19 @@ impl Rect {
 
 /// A linear or log axis scale `lo..hi`.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct Scale {
+pub struct Scale {
+    /// Low end.
     pub lo: f64,
+    /// High end.
     pub hi: f64,
+    /// Logarithmic.
     pub log: bool,
 }
 
 impl Scale {
     /// Position of `v` as a fraction of the axis (0 at `lo`, 1 at `hi`; `-∞` for a
     /// non-positive value on a log axis).
-    pub(crate) fn t(&self, v: f64) -> f64 {
+    pub fn t(&self, v: f64) -> f64 {
         if self.log {
             if v > 0.0 {
                 (v / self.lo).ln() / (self.hi / self.lo).ln()
@@ -558,7 +601,7 @@ impl Scale {
         }
     }
     /// The value at fraction `t`.
-    pub(crate) fn at(&self, t: f64) -> f64 {
+    pub fn at(&self, t: f64) -> f64 {
         if self.log {
             self.lo * (self.hi / self.lo).powf(t)
         } else {
@@ -570,17 +613,22 @@ impl Scale {
 /// Which edge of the axis range a curve crosses.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
-pub(crate) enum Side {
+pub enum Side {
+    /// Below the range.
     Below,
+    /// Above the range.
     Above,
 }
 
 /// Where a curve crosses the edge of the y range: at `x`, leaving it (going right) or
 /// entering it.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub(crate) struct ClipMark {
+pub struct ClipMark {
+    /// Where, in x data units.
     pub x: f64,
+    /// The edge crossed.
     pub side: Side,
+    /// Leaving the range (going right), else entering it.
     pub leaving: bool,
 }
 
@@ -588,11 +636,7 @@ pub(crate) struct ClipMark {
 /// pieces inside, each ending exactly where the curve crosses the edge (interpolated on the
 /// axes' scales), and a mark at every crossing. A non-positive value on a log axis is below
 /// the range; a non-finite point breaks the line without a mark.
-pub(crate) fn clip(
-    points: &[(f64, f64)],
-    x: Scale,
-    y: Scale,
-) -> (Vec<Vec<(f64, f64)>>, Vec<ClipMark>) {
+pub fn clip(points: &[(f64, f64)], x: Scale, y: Scale) -> (Vec<Vec<(f64, f64)>>, Vec<ClipMark>) {
     #[derive(Clone, Copy, PartialEq)]
     enum Z {
         In,
@@ -697,7 +741,7 @@ pub(crate) fn clip(
 /// `gap`) meets no other label's, stays within `x0..x1`, and lets every connector from a line
 /// up to its label pass free (no label over the anchor of a label in a higher row). Returns,
 /// per label, its left edge and its row (0 is the lowest).
-pub(crate) fn layout_rows(
+pub fn layout_rows(
     anchors: &[f64],
     sizes: &[(f64, f64)],
     (x0, x1): (f64, f64),
@@ -779,7 +823,7 @@ pub(crate) fn layout_rows(
 
 /// Entries of widths `widths` flowing left to right in rows of width `avail`: per entry its
 /// left offset and its row.
-pub(crate) fn flow(widths: &[f64], avail: f64, gap: f64) -> Vec<(f64, usize)> {
+pub fn flow(widths: &[f64], avail: f64, gap: f64) -> Vec<(f64, usize)> {
     let (mut x, mut row) = (0.0, 0);
     widths
         .iter()
@@ -822,23 +866,29 @@ fn wrap(text: &str, max_w: f64, width: &dyn Fn(&str) -> f64) -> Vec<String> {
 
 /// A tick as placed: its pixel position along the axis and its label's box.
 #[derive(Debug, Clone, PartialEq)]
-pub(crate) struct PlacedTick {
+pub struct PlacedTick {
+    /// Pixel position along the axis.
     pub px: f64,
+    /// A darker grid line.
     pub major: bool,
+    /// The label and its box.
     pub label: Option<(String, Rect)>,
 }
 
 /// A text as placed: the text and its box.
 #[derive(Debug, Clone, PartialEq, Serialize)]
-pub(crate) struct PlacedText {
+pub struct PlacedText {
+    /// The text.
     pub text: String,
     #[serde(flatten)]
+    /// Its box.
     pub rect: Rect,
 }
 
 /// The legend as placed: its frame and per entry the box of its sample and text.
 #[derive(Debug, Clone, PartialEq)]
-pub(crate) struct LegendPlan {
+pub struct LegendPlan {
+    /// The frame around the entries.
     pub frame: Rect,
     /// Inside the plot area (with a white backing), not above it.
     pub inside: bool,
@@ -852,45 +902,60 @@ pub(crate) struct LegendPlan {
 
 /// A clip mark as placed: the line it belongs to (`None`: the bars), the mark, its pixel x.
 #[derive(Debug, Clone, PartialEq)]
-pub(crate) struct PlacedClip {
+pub struct PlacedClip {
+    /// The line (index in `Small::lines`) it belongs to; `None`: the bars.
     pub line: Option<usize>,
+    /// The crossing.
     pub mark: ClipMark,
+    /// Its pixel x.
     pub px: f64,
 }
 
 /// Everything a plot draws, in device pixels.
 #[derive(Debug, Clone, PartialEq)]
-pub(crate) struct Plan {
+pub struct Plan {
+    /// The whole canvas.
     pub canvas: Rect,
+    /// The plot area inside the axes.
     pub plot: Rect,
+    /// The x scale.
     pub x: Scale,
+    /// The y scale.
     pub y: Scale,
+    /// Ticks of the x axis.
     pub x_ticks: Vec<PlacedTick>,
+    /// Ticks of the y axis.
     pub y_ticks: Vec<PlacedTick>,
+    /// Lines of the title.
     pub title: Vec<PlacedText>,
+    /// The x-axis description.
     pub x_desc: PlacedText,
     /// Lines of the y-axis description, each rotated a quarter turn: the box it covers.
     pub y_desc: Vec<PlacedText>,
     /// Marker labels, per marker (`None`: unlabelled or outside the x range).
     pub marker_labels: Vec<Option<PlacedText>>,
+    /// The legend, if drawn.
     pub legend: Option<LegendPlan>,
     /// Per line, its pieces inside the axes in pixels.
     pub pieces: Vec<Vec<Vec<(f64, f64)>>>,
     /// Bars as pixel boxes (clipped to the plot area; `None` for a bar below the range).
     pub bars: Vec<Option<Rect>>,
+    /// Clip marks where lines leave the y range.
     pub clips: Vec<PlacedClip>,
     /// The "below 10⁻¹⁶" text, once per plot.
     pub clip_text: Option<PlacedText>,
     /// Device pixel sizes: font, title font, pixel ratio.
     pub font: f64,
+    /// Title font, device pixels.
     pub title_font: f64,
+    /// Device pixel ratio.
     pub dpr: f64,
 }
 
 impl Plan {
     /// Every text box of the plot: tick labels, descriptions, title, marker labels, the clip
     /// text (the legend's frame is separate).
-    pub(crate) fn text_boxes(&self) -> Vec<Rect> {
+    pub fn text_boxes(&self) -> Vec<Rect> {
         let ticks = self
             .x_ticks
             .iter()
@@ -906,7 +971,7 @@ impl Plan {
     }
 
     /// The numbered tick labels of the x and y axes.
-    pub(crate) fn tick_texts(&self) -> (Vec<String>, Vec<String>) {
+    pub fn tick_texts(&self) -> (Vec<String>, Vec<String>) {
         let texts = |t: &[PlacedTick]| -> Vec<String> {
             let mut v: Vec<(f64, String)> = t
                 .iter()
@@ -922,12 +987,12 @@ impl Plan {
 }
 
 /// Measures a text at a font size (device pixels): `(width, height)`.
-pub(crate) type Measure<'a> = &'a dyn Fn(&str, f64) -> (f64, f64);
+pub type Measure<'a> = &'a dyn Fn(&str, f64) -> (f64, f64);
 
 /// Lay out `s` on a `w`×`h` device-pixel canvas. A legend [`Legend::Inside`] goes to the
 /// corner of the plot area its lines, bars and texts leave free; when every corner is
 /// crossed, above the plot area instead.
-pub(crate) fn plan(s: &Small, w: f64, h: f64, measure: Measure<'_>) -> Result<Plan, String> {
+pub fn plan(s: &Small, w: f64, h: f64, measure: Measure<'_>) -> Result<Plan, String> {
     let p = plan_as(s, s.legend, w, h, measure)?;
     if p.legend.as_ref().is_some_and(|l| l.inside && l.covers > 0) {
         return plan_as(s, Legend::Above, w, h, measure);
@@ -1473,15 +1538,16 @@ fn crossings(pieces: &[Vec<Vec<(f64, f64)>>], r: &Rect) -> usize {
 
 // ---- drawing ------------------------------------------------------------------------------
 
-pub(crate) type Area = DrawingArea<FastCanvas, Shift>;
+/// A drawing area on a canvas.
+pub type Area = DrawingArea<Canvas2d, Shift>;
 
 fn err<E: std::fmt::Display>(e: E) -> String {
     e.to_string()
 }
 
 /// Draw `s` on `canvas` (whose pixel size the caller has set); returns the layout drawn.
-pub(crate) fn draw(canvas: &HtmlCanvasElement, s: &Small) -> Result<Plan, String> {
-    let backend = FastCanvas::new(canvas).ok_or("no 2-D context on the canvas")?;
+pub fn draw(canvas: &impl Surface, s: &Small) -> Result<Plan, String> {
+    let backend = Canvas2d::new(canvas).ok_or("no 2-D context on the canvas")?;
     let root = backend.into_drawing_area();
     root.fill(&WHITE).map_err(err)?;
     let p = draw_on(&root, s)?;
@@ -1491,14 +1557,14 @@ pub(crate) fn draw(canvas: &HtmlCanvasElement, s: &Small) -> Result<Plan, String
 
 /// Draw `s` on a drawing area (e.g. one strip of a canvas; not presented): the layout drawn,
 /// in the area's pixels.
-pub(crate) fn draw_on(root: &Area, s: &Small) -> Result<Plan, String> {
+pub fn draw_on(root: &Area, s: &Small) -> Result<Plan, String> {
     let p = layout_on(root, s)?;
     render(root, s, &p)?;
     Ok(p)
 }
 
 /// The layout of `s` on a drawing area, text measured there, without drawing.
-pub(crate) fn layout_on(root: &Area, s: &Small) -> Result<Plan, String> {
+pub fn layout_on(root: &Area, s: &Small) -> Result<Plan, String> {
     let (w, h) = root.dim_in_pixel();
     let measure = |t: &str, size: f64| -> (f64, f64) {
         let style = TextStyle::from(("sans-serif", size).into_font());

@@ -1,0 +1,24 @@
+//! # groundvib-wasm-shared
+//!
+//! What the three browser modules of groundvib share (each is its own wasm module: the core
+//! explorer on the page and in the compute workers, the teaching panels and the measured-data
+//! analysis in their workers): the one contract between JS and the engine ([`convert`]: JS
+//! values in and out, every error a JS `Error` with a `key`), the display [`options`], the
+//! bounds ([`limits`]), and the plots ([`small`], [`plot`]) drawn through a `plotters` backend
+//! on a page's `<canvas>` or on an `OffscreenCanvas` in a worker ([`canvas`]).
+//!
+//! Nothing here is exported to JS: each module exports its own bindings.
+
+#![forbid(unsafe_code)]
+
+pub mod canvas;
+pub mod convert;
+pub mod limits;
+pub mod measured_options;
+pub mod options;
+pub mod overlay;
+pub mod plot;
+pub mod small;
+pub mod stage;
+
+pub use options::Options;
