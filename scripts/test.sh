@@ -11,15 +11,19 @@ export CHROMEDRIVER="${CHROMEDRIVER:-/usr/bin/chromedriver}"
 
 echo "== cargo fmt --check"
 cargo fmt --all -- --check
-echo "== cargo clippy --all-targets -- -D warnings (native, and the binding for wasm32)"
+echo "== cargo clippy --all-targets -- -D warnings (native, and the browser modules for wasm32)"
 cargo clippy --locked --workspace --all-targets -- -D warnings
-cargo clippy --locked -p groundvib-wasm --target wasm32-unknown-unknown --all-targets -- -D warnings
+# The browser modules: the core (crates/wasm), the teaching panels' (crates/wasm-teach) and
+# the measured data's (crates/wasm-measured), over what they share (crates/wasm-shared).
+cargo clippy --locked -p groundvib-wasm-shared -p groundvib-wasm -p groundvib-teach -p groundvib-measured --target wasm32-unknown-unknown --all-targets -- -D warnings
 echo "== cargo test (native)"
 cargo test --locked --workspace --all-targets
 cargo test --locked --workspace --doc
 echo "== wasm-bindgen tests in headless Chromium"
 cargo test --locked --target wasm32-unknown-unknown -p groundvib-engine --test checks
 cargo test --locked --target wasm32-unknown-unknown -p groundvib-wasm --test web
+cargo test --locked --target wasm32-unknown-unknown -p groundvib-teach --test web
+cargo test --locked --target wasm32-unknown-unknown -p groundvib-measured --test web
 echo "== release site build"
 bash scripts/build.sh
 echo "== end-to-end test of dist/ in headless Chromium (desktop 1280x800, then phone 390x844 dpr 3)"
