@@ -159,18 +159,20 @@ function start(wasm) {
   }
   redraw.request();
 
-  // The compute workers start once the first curve is on its way (computed on this thread:
-  // the pool is not ready yet); every later curve is computed in them.
+  // The compute workers start once the first curve is drawn (computed on this thread: the
+  // workers would not be ready sooner, and starting them would slow it down); every later
+  // curve is computed in them.
   const workers = typeof Worker === "function" ? poolSize() : 0;
   let pool = null;
-  if (workers > 0) {
+  redraw.idle().then(() => {
+    if (workers === 0) return;
     try {
       pool = createPool(coreModule(), workers);
       backend.setPool(pool);
     } catch (e) {
       console.warn(`groundvib: no compute workers (${messageOf(e)}); computing on the page's thread`);
     }
-  }
+  });
   // A handle for the end-to-end tests and the bench (scripts/bench-page.mjs).
   window.groundvibPage = {
     /** Resolves when no curve, panel or measured-data call is waiting to be drawn. */
