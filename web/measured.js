@@ -8,21 +8,11 @@
 import { fmt, megabytes, prettyUnit } from "./format.js";
 import { drawnParams } from "./model.js";
 import { pixelRatio } from "./limits.js";
-import { startWorker } from "./worker-rpc.js";
+import { blit, startWorker } from "./worker-rpc.js";
 
 // Records with more samples (all stations together) are analysed on request only (0.2–0.4 s
 // per million samples on the 2-core test machine, in the worker: the page stays usable).
 const AUTO_ANALYSE_SAMPLES = 600_000;
-
-/** Show a worker's drawing on `canvas` (sized to the bitmap); the bitmap is released. */
-function blit(canvas, bitmap) {
-  if (canvas.width !== bitmap.width || canvas.height !== bitmap.height) {
-    canvas.width = bitmap.width;
-    canvas.height = bitmap.height;
-  }
-  canvas.getContext("2d").drawImage(bitmap, 0, 0);
-  bitmap.close();
-}
 
 function nextFrame() {
   return new Promise((resolve) => requestAnimationFrame(() => setTimeout(resolve, 0)));

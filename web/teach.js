@@ -6,7 +6,7 @@
 // one held back), and each is shown when it comes. Closed panels compute nothing. The
 // picked frequency, the pins and the receivers are the page model's.
 import { download } from "./share.js";
-import { startWorker } from "./worker-rpc.js";
+import { blit, startWorker } from "./worker-rpc.js";
 import { encodeWav } from "./wav.js";
 import { boxText, fmt, prettyUnit } from "./format.js";
 import { RESET } from "./model.js";
@@ -42,16 +42,6 @@ function sizeOf(canvas) {
   const dpr = window.devicePixelRatio || 1;
   if (box[0] < 2 || box[1] < 2) return null;
   return [Math.round(box[0] * dpr), Math.round(box[1] * dpr)];
-}
-
-/** Show a worker's drawing on `canvas` (sized to the bitmap); the bitmap is released. */
-function blit(canvas, bitmap) {
-  if (canvas.width !== bitmap.width || canvas.height !== bitmap.height) {
-    canvas.width = bitmap.width;
-    canvas.height = bitmap.height;
-  }
-  canvas.getContext("2d").drawImage(bitmap, 0, 0);
-  bitmap.close();
 }
 
 /**

@@ -11,6 +11,16 @@ export function errorOf(e) {
   return err;
 }
 
+/** Show a worker's drawing (an ImageBitmap) on `canvas`, sized to it; the bitmap is released. */
+export function blit(canvas, bitmap) {
+  if (canvas.width !== bitmap.width || canvas.height !== bitmap.height) {
+    canvas.width = bitmap.width;
+    canvas.height = bitmap.height;
+  }
+  canvas.getContext("2d").drawImage(bitmap, 0, 0);
+  bitmap.close();
+}
+
 /**
  * Start the module worker at `url` (relative to this file). Returns {call, busy(), idle(),
  * terminate(), onProgress}: `busy()` is the number of calls not answered yet, `idle()` a
