@@ -18,6 +18,7 @@ import { setupShare } from "./share-view.js";
 import { setupRailway } from "./railway.js";
 import { setupTeach } from "./teach.js";
 import { setupMeasured } from "./measured.js";
+import { setupDecide } from "./decide.js";
 
 /** Source of the changes read from a link. */
 const LINK = "link";
@@ -125,6 +126,8 @@ function start(wasm) {
   });
   backend.addLayer(setupTeach(wasm, { explorer, model, redraw, defaults: DEFAULTS, words }).draw);
   setupMeasured(wasm, { explorer, model, redraw });
+  const decide = setupDecide(wasm, { explorer, model, redraw, words });
+  backend.addLayer(decide.draw);
   if (embed) {
     document.body.classList.add("embed");
     for (const el of document.querySelectorAll("header, footer, main > section, .workbench > section:not(.plot):not(.controls)")) el.hidden = true;

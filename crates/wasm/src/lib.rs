@@ -19,6 +19,7 @@
 
 mod backend;
 mod convert;
+mod decide;
 mod limits;
 mod measured;
 mod measured_plot;
@@ -45,6 +46,7 @@ use plot::{LegendEntry, Role};
 use small::Dash;
 
 pub use convert::{params_from_js, to_js_error, Failure};
+pub use decide::solve_criterion;
 pub use limits::{limits, DPR_MAX, DPR_MIN, PICK_DEFAULT_HZ, PICK_MAX_HZ};
 pub use measured::{measured_defaults, Measured, MeasuredReader};
 pub use teach::{criteria, road_classes};

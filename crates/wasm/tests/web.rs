@@ -721,3 +721,105 @@ fn band_legend_stands_outside_the_plot_and_distance_axes_are_numbered() {
     let d = ex.draw_distance(canvas()).unwrap();
     assert_legible(&get(&d, "axes"), "distance");
 }
+
+#[wasm_bindgen_test]
+fn time_stats_name_a_bad_duration_and_never_panic() {
+    let mut ex = Explorer::new(canvas());
+    // no curve yet
+    assert_eq!(
+        error_key(&ex.time_stats(60.0, canvas()).unwrap_err()).as_deref(),
+        Some("state")
+    );
+    ex.update(obj(&[]), obj(&[("quantity", "velocity".into())]))
+        .unwrap();
+    let s = ex.time_stats(60.0, canvas()).unwrap();
+    let (m0, rms) = (
+        get(&get(&s, "moments"), "m0").as_f64().unwrap(),
+        get(&s, "rms").as_f64().unwrap(),
+    );
+    assert!((m0.sqrt() / rms - 1.0).abs() < 1e-12);
+    assert!(
+        get(&s, "expected_abs_max").as_f64().unwrap() > get(&s, "expected_max").as_f64().unwrap()
+    );
+    let ppv = get(&s, "ppv");
+    assert_eq!(array_len(&get(&ppv, "lines")), 3);
+    for bad in [f64::NAN, -1.0, 0.0, f64::INFINITY, 1e-6] {
+        let e = ex.time_stats(bad, canvas()).unwrap_err();
+        assert_eq!(
+            error_key(&e).as_deref(),
+            Some("duration_s"),
+            "{bad}: {}",
+            message(&e)
+        );
+        assert!(message(&e).contains("duration"), "{}", message(&e));
+    }
+    // the summary's content, and a bad criterion named
+    let r = ex
+        .report(js_sys::Array::of1(&"fta-cat1".into()), 60.0)
+        .unwrap();
+    assert_eq!(array_len(&get(&r, "criteria")), 1);
+    let e = ex
+        .report(js_sys::Array::of1(&"nope".into()), 60.0)
+        .unwrap_err();
+    assert_eq!(error_key(&e).as_deref(), Some("criteria"));
+    let e = ex.report(js_sys::Array::new(), f64::NAN).unwrap_err();
+    assert_eq!(error_key(&e).as_deref(), Some("duration_s"));
+}
+
+#[wasm_bindgen_test]
+fn solve_criterion_answers_and_names_bad_requests() {
+    use groundvib_wasm::solve_criterion;
+    let req = |pairs: &[(&str, JsValue)]| {
+        let mut all = vec![
+            ("criterion", JsValue::from("vc-e")),
+            ("variable", JsValue::from("distance")),
+            (
+                "band",
+                js_sys::Array::of2(&0.5.into(), &100.0.into()).into(),
+            ),
+        ];
+        all.extend(pairs.iter().cloned());
+        obj(&all)
+    };
+    // dense traffic (u0 = 5 m) against VC-E: about 31 m (as `groundvib solve`)
+    let r = solve_criterion(obj(&[("u0", 5.0.into())]), JsValue::NULL, req(&[])).unwrap();
+    assert_eq!(get(&r, "status").as_string().as_deref(), Some("solved"));
+    assert!((get(&r, "value").as_f64().unwrap() / 30.917 - 1.0).abs() < 1e-3);
+    let r = solve_criterion(obj(&[]), JsValue::NULL, req(&[])).unwrap();
+    assert_eq!(
+        get(&r, "status").as_string().as_deref(),
+        Some("met_everywhere")
+    );
+    let r = solve_criterion(obj(&[("u0", 5.0.into())]), JsValue::NULL, req(&[])).unwrap();
+    assert_eq!(get(&r, "key").as_string().as_deref(), Some("a"));
+    assert!(get(&r, "margin_db").as_f64().unwrap().abs() < 0.05);
+    for (pairs, key) in [
+        (vec![("criterion", JsValue::from("nope"))], "criterion"),
+        (vec![("variable", JsValue::from("mass"))], "variable"),
+        (
+            vec![("band", js_sys::Array::of2(&10.0.into(), &1.0.into()).into())],
+            "band",
+        ),
+        (
+            vec![
+                ("variable", JsValue::from("flow")),
+                ("axles", JsValue::from(0.5)),
+            ],
+            "axles",
+        ),
+        (
+            vec![(
+                "bracket",
+                js_sys::Array::of2(&(-1.0).into(), &5.0.into()).into(),
+            )],
+            "bracket",
+        ),
+    ] {
+        let e = solve_criterion(obj(&[]), JsValue::NULL, req(&pairs)).unwrap_err();
+        assert_eq!(error_key(&e).as_deref(), Some(key), "{}", message(&e));
+    }
+    let e = solve_criterion(obj(&[("v", (-3.0).into())]), JsValue::NULL, req(&[])).unwrap_err();
+    assert_eq!(error_key(&e).as_deref(), Some("v"));
+    let e = solve_criterion(obj(&[]), JsValue::NULL, JsValue::from(3)).unwrap_err();
+    assert_eq!(error_key(&e).as_deref(), Some("request"));
+}
