@@ -3,6 +3,9 @@
 //   * the "Time statistics" panel: the spectral moments, Rice's rates, Davenport's expected
 //     maximum of the plotted quantity over the plotted band for a duration, the probability of
 //     exceeding a level (plot), and for velocity the estimated PPV beside DIN 4150-3;
+//   * a criterion solved for the largest speed, the smallest distance or the largest flow, in
+//     a dedicated module worker (web/decide-worker.js) so that the page never waits on it;
+//     "Apply" sets the parameter through the page model;
 // The panel is computed only while open, once the sliders pause (the moments are integrated
 // by adaptive quadrature, as `groundvib stats`).
 import { fmt, prettyUnit } from "./format.js";
@@ -39,7 +42,8 @@ function pair(term, value, key) {
 }
 
 /**
- * Wire the decision panels. `ctx`: {explorer, model, words}. Returns {draw(), stats()}:
+ * Wire the decision panels. `ctx`: {explorer, model, words, axles() (axles per vehicle of
+ * the counted traffic; default 2)}. Returns {draw(), stats()}:
  * draw() is a layer of the main redraw (it schedules the open panel); stats() the last time
  * statistics (or null), for the summary.
  */
@@ -158,6 +162,116 @@ export function setupDecide(wasm, ctx) {
     });
     ppvBody.replaceChildren(...rows);
   }
+
+  // ---- a criterion solved for (in a worker) ----------------------------------------------
+  const solveCrit = $("solve-criterion");
+  const solveFor = $("solve-for");
+  const solveRun = $("solve-run");
+  const solveStatus = $("solve-status");
+  const solveResult = $("solve-result");
+  const solveApply = $("solve-apply");
+  for (const c of wasm.criteria()) {
+    const o = document.createElement("option");
+    o.value = c.id;
+    o.textContent = c.label;
+    solveCrit.appendChild(o);
+  }
+  solveCrit.value = "fta-residential-night";
+  let worker = null;
+  let asked = 0; // the id of the newest request
+  let answer = null; // {result, state} of the answer shown
+  let pending = null; // {id, state, request} of the newest request
+  const WHAT = { speed: "largest speed", distance: "smallest distance", flow: "largest flow" };
+  const NAME = { speed: "speed v", distance: "distance a", flow: "flow" };
+  const unitOf = (u) => (u === "1/h" ? "vehicles/h" : u);
+  const axles = () => (ctx.axles ? ctx.axles() : 2);
+
+  function startWorker() {
+    if (worker) return worker;
+    worker = new Worker(new URL("./decide-worker.js", import.meta.url), { type: "module" });
+    worker.addEventListener("message", (e) => onAnswer(e.data));
+    worker.addEventListener("error", (e) => {
+      solveStatus.textContent = `The solver did not start: ${e.message || "worker error"}`;
+      solveRun.disabled = false;
+    });
+    return worker;
+  }
+  /** The state as drawn (what the bands panel shows): the solve starts from it. */
+  const drawnState = () => (ctx.model.shown ? ctx.model.shown.state : ctx.model.get());
+
+  solveRun.addEventListener("click", () => {
+    const state = drawnState();
+    const summary = ctx.model.shown && ctx.model.shown.summary;
+    const band = summary ? summary.band_hz : [0.5, 100];
+    const request = { criterion: solveCrit.value, variable: solveFor.value, axles: axles(), band: [band[0], band[1]] };
+    asked += 1;
+    pending = { id: asked, state, request };
+    answer = null;
+    solveApply.hidden = true;
+    solveResult.textContent = "";
+    delete solveResult.dataset.status;
+    solveStatus.textContent = "Solving…";
+    solveRun.setAttribute("aria-busy", "true");
+    startWorker().postMessage({ id: asked, params: { ...state.params }, railway: state.mode === "rail" ? { ...state.railway } : null, request });
+  });
+
+  function onAnswer(msg) {
+    if (!pending || msg.id !== pending.id) return; // overtaken by a newer request
+    const { state, request } = pending;
+    pending = null;
+    solveRun.removeAttribute("aria-busy");
+    if (drawnState().params !== state.params && JSON.stringify(drawnState().params) !== JSON.stringify(state.params)) {
+      solveStatus.textContent = "The parameters changed while solving: solve again.";
+      return;
+    }
+    if (msg.error) {
+      solveStatus.textContent = `Not solved: ${words.plain(msg.error)}`;
+      return;
+    }
+    const r = msg.result;
+    solveStatus.textContent = "";
+    solveResult.dataset.status = r.status;
+    solveResult.dataset.criterion = request.criterion;
+    const crit = solveCrit.selectedOptions[0] ? solveCrit.selectedOptions[0].textContent : request.criterion;
+    const range = `${fmt(r.bracket[0])}–${fmt(r.bracket[1])} ${unitOf(r.unit)}`;
+    if (r.status !== "solved") {
+      solveResult.textContent =
+        r.status === "met_everywhere"
+          ? `${crit}: met over the whole range ${range} of the ${NAME[r.variable]}; no ${WHAT[r.variable]} inside it.`
+          : `${crit}: exceeded over the whole range ${range} of the ${NAME[r.variable]}.`;
+      return;
+    }
+    answer = { result: r, state };
+    solveResult.dataset.value = String(r.value);
+    solveResult.dataset.paramValue = String(r.param_value);
+    let text = `${crit}: the ${WHAT[r.variable]} that meets it is ${fmt(r.value)} ${unitOf(r.unit)}`;
+    if (r.variable === "speed") text += ` (${fmt(r.value * 3.6)} km/h)`;
+    if (r.variable === "flow") text += ` (mean axle spacing u₀ = ${fmt(r.param_value)} m with ${request.axles} axles per vehicle at v = ${fmt(state.params.v)} m/s)`;
+    text += `; the margin there is ${r.margin_db.toFixed(2)} dB${r.worst_band_hz ? ` in the ${fmt(r.worst_band_hz)} Hz band` : ""}.`;
+    text += r.monotone
+      ? ` The margin is monotone over ${range}.`
+      : ` The margin is not monotone over ${range}: the crossing nearest the safe side is given, and other values further on may meet it again.`;
+    solveResult.textContent = text;
+    solveApply.hidden = false;
+    solveApply.textContent = `Apply: set ${r.key === "u0" ? "u₀" : r.key} to ${fmt(r.param_value)} ${r.key === "v" ? "m/s" : "m"}`;
+  }
+
+  solveApply.addEventListener("click", () => {
+    if (!answer) return;
+    const r = answer.result;
+    ctx.model.set({ params: { [r.key]: r.param_value } }, { source: solveApply });
+    solveStatus.textContent = `Applied: ${r.key === "u0" ? "u₀" : r.key} = ${fmt(r.param_value)} ${r.key === "v" ? "m/s" : "m"}.`;
+  });
+  // A change of what the answer depends on makes it stale.
+  ctx.model.onChange(({ changed, source }) => {
+    if (source === solveApply) return;
+    if (["params", "mode", "railway"].some((k) => changed.has(k)) && answer) {
+      answer = null;
+      solveApply.hidden = true;
+      solveResult.textContent = "";
+      solveStatus.textContent = "The parameters changed: solve again for a new answer.";
+    }
+  });
 
   function schedule() {
     clearTimeout(timer);

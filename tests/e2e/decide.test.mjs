@@ -122,3 +122,86 @@ test("time statistics: a bad duration is named in plain words and changes nothin
   assert.deepEqual(session.offOrigin, []);
   assert.deepEqual(await session.cspViolations(), []);
 });
+
+/** Solve in the worker; resolves to the result's dataset once an answer is shown. */
+async function solveFor(criterion, variable) {
+  await page.selectOption("#solve-criterion", criterion);
+  await page.selectOption("#solve-for", variable);
+  await page.click("#solve-run");
+  await page.waitForFunction(() => document.getElementById("solve-result").dataset.status, null, { timeout: 60000 });
+  return page.evaluate(() => ({ ...document.getElementById("solve-result").dataset, text: document.getElementById("solve-result").textContent }));
+}
+
+test("solve: the smallest distance for VC-E, in a worker; Apply sets the slider and the worst band's margin is then 0 dB", async () => {
+  await commit(page, "#v-number", "30");
+  await commit(page, "#u0-number", "5");
+  await page.selectOption("#quantity", "velocity");
+  await settle(page);
+  await page.click("#timestats > summary"); // closed: its own computation is not the solver's
+  await page.click("#bands > summary");
+  await page.check("#criterion-vc-e");
+  await settle(page);
+  await page.waitForTimeout(300);
+  // long tasks on the page's thread while the worker solves
+  await page.evaluate(() => {
+    window.__long = [];
+    new PerformanceObserver((l) => window.__long.push(...l.getEntries().map((e) => e.duration))).observe({ type: "longtask" });
+  });
+  await page.selectOption("#solve-criterion", "vc-e");
+  await page.selectOption("#solve-for", "distance");
+  await page.click("#solve-run");
+  assert.equal(await page.textContent("#solve-status"), "Solving…");
+  assert.equal(await page.getAttribute("#solve-status", "aria-live"), "polite");
+  await page.waitForFunction(() => document.getElementById("solve-result").dataset.status, null, { timeout: 60000 });
+  const long = await page.evaluate(() => window.__long);
+  assert.ok(long.every((d) => d <= 50), `the page's thread was blocked: ${long.join(", ")} ms`);
+  const r = await page.evaluate(() => ({ ...document.getElementById("solve-result").dataset, text: document.getElementById("solve-result").textContent }));
+  assert.equal(r.status, "solved", r.text);
+  assert.match(r.text, /smallest distance that meets it is [\d.]+ m/);
+  assert.match(r.text, /monotone/);
+  const a = Number(r.value);
+  const bin = await cli();
+  if (bin) {
+    const out = run(bin, ["solve", "--criterion", "vc-e", "--for", "a", "--set", "u0=5", "--set", "v=30", "--fmin", "0.5", "--fmax", "100"]);
+    assert.ok(Math.abs(a / out.value - 1) < 1e-3, `page ${a} m, CLI ${out.value} m`);
+  }
+  await page.click("#solve-apply");
+  await settle(page);
+  await settle(page);
+  assert.equal(await page.evaluate(() => window.groundvibExplorer.params().a), a, "the model's a is the solved value");
+  assert.equal(await page.inputValue("#a-number"), String(Number(a.toPrecision(4))));
+  const li = await page.$$eval("#criteria-result li", (lis) => lis.map((l) => l.textContent).find((t) => t.startsWith("VC-E")));
+  const shown = Number(li.match(/is ([\d.]+) dB/)[1]);
+  assert.ok(shown <= 0.05, `the margin shown: ${li}`);
+  const margin = await page.evaluate(() => {
+    const b = window.groundvibExplorer.draw_bands(document.createElement("canvas"), document.createElement("canvas"), ["vc-e"]);
+    return b.criteria[0].margin_db;
+  });
+  assert.ok(Math.abs(margin) <= 0.05, `worst-band margin after Apply: ${margin} dB`);
+});
+
+test("solve: the largest flow; a newer request overtakes an older one; a changed state makes the answer stale", async () => {
+  // two requests: only the second one's answer is shown
+  await page.selectOption("#solve-for", "speed");
+  await page.selectOption("#solve-criterion", "iso-perception");
+  await page.click("#solve-run");
+  const r = await solveFor("vc-e", "flow");
+  assert.equal(r.criterion, "vc-e");
+  assert.equal(r.status, "solved", r.text);
+  assert.match(r.text, /largest flow that meets it is [\d.]+ vehicles\/h \(mean axle spacing u₀ = [\d.]+ m with 2 axles/);
+  await page.click("#solve-apply");
+  await settle(page);
+  await settle(page);
+  const u0 = await page.evaluate(() => window.groundvibExplorer.params().u0);
+  assert.ok(Math.abs(u0 / Number(r.paramValue) - 1) < 1e-12, `u0 ${u0} vs ${r.paramValue}`);
+  // the answer went with the apply; a new one goes stale when the parameters change
+  await solveFor("vc-e", "speed");
+  assert.equal(await page.isVisible("#solve-apply"), true);
+  await commit(page, "#xi1-number", "0.2");
+  await settle(page);
+  assert.equal(await page.isVisible("#solve-apply"), false);
+  assert.match(await page.textContent("#solve-status"), /solve again/);
+  assert.deepEqual(session.consoleErrors, []);
+  assert.deepEqual(session.offOrigin, []);
+  assert.deepEqual(await session.cspViolations(), []);
+});

@@ -13,10 +13,10 @@ use groundvib_engine::criteria::Criterion;
 use groundvib_engine::format::sig4;
 use groundvib_engine::report::Report;
 use groundvib_engine::solve::{solve, Unsolved, Variable};
-use groundvib_engine::spectrum::F_MAX_HZ;
+use groundvib_engine::spectrum::{convert_psd, F_MAX_HZ};
 use groundvib_engine::stats::{Moments, TimeStats};
 use groundvib_engine::traffic::axle_spacing_from_flow;
-use groundvib_engine::{Error, Quantity};
+use groundvib_engine::{Convention, Curve, Error, Quantity};
 use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
@@ -108,6 +108,43 @@ fn prefix_for(x: f64) -> (f64, &'static str) {
     (1e12, "p")
 }
 
+/// The frequency of the largest value of the velocity PSD of `curve` (any quantity and
+/// convention, converted point by point: `G_v = ω² G_x`, `G_a = ω² G_v`), Hz.
+fn dominant_velocity_hz(curve: &Curve, convention: Convention) -> f64 {
+    let mut best = (f64::NAN, f64::NEG_INFINITY);
+    for (f, g) in curve.frequency_hz.iter().zip(&curve.psd) {
+        let gv = convert_psd(
+            *f,
+            *g,
+            (curve.quantity, convention),
+            (Quantity::Velocity, Convention::OneSidedHz),
+        );
+        if gv.is_finite() && gv > best.1 {
+            best = (*f, gv);
+        }
+    }
+    best.0
+}
+
+/// The PPV estimated from the velocity's statistics `t` (Davenport's expected max |v|) beside
+/// DIN 4150-3 at the dominant frequency of `curve`.
+fn ppv_of(t: &TimeStats, curve: &Curve, convention: Convention) -> PpvJs {
+    let (abs_max, abs_sd) = t.expected_abs_max();
+    let f_dom = dominant_velocity_hz(curve, convention);
+    let ppv_mm_s = abs_max * 1e3;
+    PpvJs {
+        ppv_mm_s,
+        ppv_sd_mm_s: abs_sd * 1e3,
+        dominant_hz: f_dom,
+        dominant_rule: "the frequency of the plotted velocity PSD's largest value",
+        lines: DIN4150_LINES
+            .iter()
+            .map(|l| DinJs::of(l, f_dom, ppv_mm_s))
+            .collect(),
+        source: DIN4150_SOURCE,
+    }
+}
+
 #[wasm_bindgen]
 impl Explorer {
     /// The time statistics of the plotted quantity over the plotted band (the spectral moments
@@ -165,34 +202,7 @@ impl Explorer {
         let t = TimeStats::new(&moments, duration_s).map_err(to_js_error)?;
         let (abs_max, abs_sd) = t.expected_abs_max();
         let unit = q.unit();
-        let ppv = (q == Quantity::Velocity).then(|| {
-            let (i, _) = s
-                .curve
-                .psd
-                .iter()
-                .enumerate()
-                .filter(|(_, g)| g.is_finite())
-                .fold((0, f64::NEG_INFINITY), |best, (i, g)| {
-                    if *g > best.1 {
-                        (i, *g)
-                    } else {
-                        best
-                    }
-                });
-            let f_dom = s.curve.frequency_hz[i];
-            let ppv_mm_s = abs_max * 1e3;
-            PpvJs {
-                ppv_mm_s,
-                ppv_sd_mm_s: abs_sd * 1e3,
-                dominant_hz: f_dom,
-                dominant_rule: "the frequency of the plotted velocity PSD's largest value",
-                lines: DIN4150_LINES
-                    .iter()
-                    .map(|l| DinJs::of(l, f_dom, ppv_mm_s))
-                    .collect(),
-                source: DIN4150_SOURCE,
-            }
-        });
+        let ppv = (q == Quantity::Velocity).then(|| ppv_of(&t, &s.curve, s.options.spectrum));
         // The plot: P(max x > level) and P(max |x| > level) against the level, to 1.6 E[max|x|].
         let top = 1.6 * abs_max;
         let (scale, prefix) = prefix_for(top);
@@ -271,7 +281,9 @@ impl Explorer {
     /// The content of a one-page summary of the current state (engine `assess::report`):
     /// the parameters with units, the one-third-octave velocity bands, the verdicts of the
     /// criteria `criteria` (ids), the overall level, the velocity's time statistics over
-    /// `duration_s` and the caveats, over the plotted band (at most `1..=`the plotted range).
+    /// `duration_s` and the caveats, over the plotted band; with `ppv` (the velocity's
+    /// expected max |v| beside DIN 4150-3, as in [`Explorer::time_stats`]) and
+    /// `expected_abs_max`, `expected_abs_max_sd` (m/s).
     ///
     /// # Errors
     /// A JS `Error`: `duration_s` for a bad duration, `criteria` for an unknown id, `state`
@@ -303,7 +315,24 @@ impl Explorer {
             duration_s,
         )
         .map_err(to_js_error)?;
-        Ok(convert::to_js(&r))
+        #[derive(Serialize)]
+        struct Out {
+            #[serde(flatten)]
+            report: Report,
+            /// The PPV of the velocity's statistics beside DIN 4150-3.
+            ppv: PpvJs,
+            /// The velocity's `E[max|v|]` and its SD, m/s.
+            expected_abs_max: f64,
+            expected_abs_max_sd: f64,
+        }
+        let ppv = ppv_of(&r.time_statistics, &s.curve, s.options.spectrum);
+        let (expected_abs_max, expected_abs_max_sd) = r.time_statistics.expected_abs_max();
+        Ok(convert::to_js(&Out {
+            report: r,
+            ppv,
+            expected_abs_max,
+            expected_abs_max_sd,
+        }))
     }
 }
 
@@ -326,7 +355,7 @@ struct SolveRequest {
 }
 
 fn two() -> f64 {
-    2.0
+    DEFAULT_AXLES
 }
 
 /// What [`solve_criterion`] answers.
@@ -444,4 +473,22 @@ fn rekey(e: Error) -> Error {
     } else {
         option_error("band", e.to_string())
     }
+}
+
+/// The axles per vehicle of counted traffic when none are given (as `groundvib --axles`).
+pub const DEFAULT_AXLES: f64 = 2.0;
+
+/// The bounds of counted traffic for the page's boxes: `{axles_default, axles_max}` (axles
+/// per vehicle: a whole number from 1 to the engine's `MAX_AXLES_PER_VEHICLE`).
+#[wasm_bindgen]
+pub fn traffic_limits() -> JsValue {
+    #[derive(Serialize)]
+    struct Out {
+        axles_default: f64,
+        axles_max: f64,
+    }
+    convert::to_js(&Out {
+        axles_default: DEFAULT_AXLES,
+        axles_max: groundvib_engine::traffic::MAX_AXLES_PER_VEHICLE,
+    })
 }
