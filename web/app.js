@@ -19,6 +19,7 @@ import { setupRailway } from "./railway.js";
 import { setupTeach } from "./teach.js";
 import { setupMeasured } from "./measured.js";
 import { setupDecide } from "./decide.js";
+import { setupTraffic } from "./traffic.js";
 
 /** Source of the changes read from a link. */
 const LINK = "link";
@@ -33,7 +34,7 @@ function start(wasm) {
   const DEFAULTS = wasm.defaults();
   const PRESETS = wasm.presets(); // vehicle and soil presets, track classes, railway fields
   const RAIL_DEFAULTS = PRESETS.railway_defaults;
-  const limits = wasm.limits(); // the engine's bounds and defaults
+  const limits = { ...wasm.limits(), ...wasm.traffic_limits() }; // the engine's bounds and defaults
   const words = createWords({ specs, sliders: SLIDERS, railFields: PRESETS.railway_fields });
   /** The binding's verdict on a whole state: null when it can be drawn, else a sentence. */
   const checkState = (s) => {
@@ -59,6 +60,7 @@ function start(wasm) {
       pins: [],
       pick: limits.picked_hz.default,
       receivers: [],
+      axles: limits.axles_default,
     },
     initial: {
       params: restored.params,
@@ -68,6 +70,7 @@ function start(wasm) {
       mode: restored.mode,
       railway: restored.railway,
       pick: restored.pick,
+      axles: restored.axles,
     },
     validate: bindingChecks(wasm),
   });
@@ -126,7 +129,8 @@ function start(wasm) {
   });
   backend.addLayer(setupTeach(wasm, { explorer, model, redraw, defaults: DEFAULTS, words }).draw);
   setupMeasured(wasm, { explorer, model, redraw });
-  const decide = setupDecide(wasm, { explorer, model, redraw, words });
+  const traffic = setupTraffic({ model, words, limits });
+  const decide = setupDecide(wasm, { explorer, model, redraw, words, axles: traffic.axles });
   backend.addLayer(decide.draw);
   if (embed) {
     document.body.classList.add("embed");
@@ -146,6 +150,7 @@ function start(wasm) {
         mode: read.mode || "road",
         railway: { ...RAIL_DEFAULTS, ...read.railway },
         pick: read.pick === undefined ? limits.picked_hz.default : read.pick,
+        axles: read.axles === undefined ? limits.axles_default : read.axles,
         pins: [],
       },
       { source: LINK },

@@ -26,6 +26,7 @@ export function setupLink({ model, keys, defaults, railDefaults, limits, onPaste
         spectrum: s.spectrum,
         scale: s.db ? "db" : "linear",
         pick: s.pick,
+        axles: s.axles,
         pins: s.pins.map((p) => p.params),
         pinRails: s.pins.map((p) => p.railway),
         mode: shown.state.mode,
@@ -42,7 +43,7 @@ export function setupLink({ model, keys, defaults, railDefaults, limits, onPaste
     history.replaceState(history.state, "", `${location.pathname}${location.search}${want}`);
   }
   model.onChange(({ changed }) => {
-    if (changed.has("shown") || changed.has("pick")) write();
+    if (changed.has("shown") || changed.has("pick") || changed.has("axles")) write();
   });
   window.addEventListener("hashchange", () => {
     if (location.hash === written) return;

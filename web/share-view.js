@@ -3,6 +3,7 @@
 // web/share.js; the state is the page model's.
 import { messageOf } from "./format.js";
 import { drawnParams } from "./model.js";
+import { trafficView } from "./traffic.js";
 import { copyText, curvesCsv, download, paramsJson, plotPng, readParamsJson, readView, MAX_IMPORT_BYTES } from "./share.js";
 import { checkPick } from "./state.js";
 
@@ -100,6 +101,7 @@ export function setupShare({ wasm, model, explorer, canvas, link, specs, words, 
       picked_hz: s.pick,
       pins: s.pins.map((p) => ({ params: { ...p.params }, railway: p.railway ? { ...p.railway } : null })),
       receivers: [...s.receivers],
+      traffic: trafficView(state.params, s.axles),
     };
   }
 

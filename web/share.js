@@ -74,7 +74,7 @@ export function curvesCsv({ lines, params, specs, quantity, spectrum, unit, mode
  * The parameter file: the canonical keys at the top level, numbers only (the CLI's
  * `groundvib psd --params FILE.json` format), and, when `view` is given, what the page shows
  * under the one extra key "view": {mode, railway, quantity, spectrum, scale, picked_hz, pins:
- * [{params, railway}], receivers}.
+ * [{params, railway}], receivers, traffic: {flow_veh_h, axles, speed_kmh}}.
  */
 export function paramsJson(params, specs, view = null) {
   const o = {};
@@ -84,7 +84,7 @@ export function paramsJson(params, specs, view = null) {
 }
 
 /** The fields of a file's "view", in the order they are written. */
-export const VIEW_FIELDS = ["mode", "railway", "quantity", "spectrum", "scale", "picked_hz", "pins", "receivers"];
+export const VIEW_FIELDS = ["mode", "railway", "quantity", "spectrum", "scale", "picked_hz", "pins", "receivers", "traffic"];
 
 const kind = (x) => (x === null ? "null" : Array.isArray(x) ? "an array" : typeof x);
 
@@ -170,7 +170,16 @@ export function readView(view, ctx) {
   if (!Array.isArray(receivers) || !receivers.every((d) => typeof d === "number")) {
     throw new Error("view.receivers must be a list of distances in m");
   }
-  return { mode, railway, quantity, spectrum, db: scale === "db", pick, pins, receivers };
+  // The counted traffic: its axles per vehicle are read (the flow and km/h are derived from
+  // u0 and v, which the file's parameters give).
+  const traffic = view.traffic === undefined ? {} : object(view.traffic, "view.traffic");
+  const axles = traffic.axles === undefined ? limits.axles_default : traffic.axles;
+  if (limits.axles_max !== undefined && !(Number.isInteger(axles) && axles >= 1 && axles <= limits.axles_max)) {
+    throw new Error(`view.traffic.axles: axles per vehicle must be a whole number from 1 to ${limits.axles_max}, found ${JSON.stringify(axles)}`);
+  }
+  const out = { mode, railway, quantity, spectrum, db: scale === "db", pick, pins, receivers };
+  if (axles !== undefined) out.axles = axles;
+  return out;
 }
 
 /** Draw the explorer's plot at `scale` × the CSS size into an offscreen canvas; a PNG Blob. */

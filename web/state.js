@@ -15,6 +15,8 @@
 //   mode=road|rail         the vibration source (railway mode, issue 5)
 //   track=fra1..fra6|german-low|german-high, cars=<n>, car_m=<m>, bogie_m=<m>, axle_m=<m>,
 //   tph=<trains per hour>, wheelset=<m_w/m1>   the railway's fields (written in rail mode only)
+//   axles=<n>              axles per vehicle of the counted traffic (a whole number, 1 to
+//                          limits.axles_max; the flow is v·3600/(u0·axles), web/traffic.js)
 // Only what differs from the defaults is written, so the default state has no fragment.
 // Anything bad (unknown name, text, NaN, out of range, too many pins, a fragment longer than
 // MAX_FRAGMENT characters) is reported and falls back to the default; nothing read here is
@@ -111,6 +113,7 @@ export function encodeState(state, keys, defaults, railDefaults, limits) {
     if (state[name] && state[name] !== SWITCH_DEFAULTS[name]) parts.push(`${name}=${state[name]}`);
   }
   if (state.pick !== undefined && state.pick !== limits.picked_hz.default) parts.push(`f=${numberString(state.pick)}`);
+  if (state.axles !== undefined && limits.axles_default !== undefined && state.axles !== limits.axles_default) parts.push(`axles=${numberString(state.axles)}`);
   (state.pins || []).forEach((p, i) => {
     parts.push(`pin=${pinText(p, keys, defaults, (state.pinRails || [])[i], railDefaults)}`);
   });
@@ -123,7 +126,7 @@ export function encodeState(state, keys, defaults, railDefaults, limits) {
  * binding's railway validator (throws an Error whose `key` is `railway.<field>`); `limits`:
  * the binding's limits() (the switches' choices, the picked frequency's range, the pins);
  * `describe(error)`: a refusal in words for the note (default: the Error's message). Returns
- * {params (only the good ones), quantity?, spectrum?, scale?, pick?, pins: [objects],
+ * {params (only the good ones), quantity?, spectrum?, scale?, pick?, axles?, pins: [objects],
  * pinRails: [railway fields or null, one per pin], mode?,
  * railway: {good railway fields}, bad: [strings]}.
  */
@@ -176,6 +179,10 @@ export function decodeState(hash, keys, validate, validateRail, limits, describe
       const why = checkPick(x, limits);
       if (why) out.bad.push(`${label}: ${why}`);
       else out.pick = x;
+    } else if (name === "axles" && limits.axles_max !== undefined) {
+      const x = parseNumber(value);
+      if (Number.isInteger(x) && x >= 1 && x <= limits.axles_max) out.axles = x;
+      else out.bad.push(`${label}: axles per vehicle must be a whole number from 1 to ${limits.axles_max}`);
     } else if (name === "mode") {
       if (MODES.includes(value)) out.mode = value;
       else out.bad.push(`${label}: mode is one of ${MODES.join(", ")}`);

@@ -4,7 +4,7 @@
 // counted; the one-page summary.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { stat } from "node:fs/promises";
+import { readFile, stat, writeFile } from "node:fs/promises";
 import { execFileSync } from "node:child_process";
 import { ROOT, commit, openPage, distinctColours, settle } from "./helpers.mjs";
 
@@ -145,7 +145,7 @@ test("solve: the smallest distance for VC-E, in a worker; Apply sets the slider 
   // long tasks on the page's thread while the worker solves
   await page.evaluate(() => {
     window.__long = [];
-    new PerformanceObserver((l) => window.__long.push(...l.getEntries().map((e) => e.duration))).observe({ type: "longtask" });
+    new PerformanceObserver((l) => window.__long.push(...l.getEntries().map((e) => [e.startTime, e.duration]))).observe({ type: "longtask" });
   });
   await page.selectOption("#solve-criterion", "vc-e");
   await page.selectOption("#solve-for", "distance");
@@ -153,8 +153,12 @@ test("solve: the smallest distance for VC-E, in a worker; Apply sets the slider 
   assert.equal(await page.textContent("#solve-status"), "Solving…");
   assert.equal(await page.getAttribute("#solve-status", "aria-live"), "polite");
   await page.waitForFunction(() => document.getElementById("solve-result").dataset.status, null, { timeout: 60000 });
-  const long = await page.evaluate(() => window.__long);
-  assert.ok(long.every((d) => d <= 50), `the page's thread was blocked: ${long.join(", ")} ms`);
+  // the page's own drawings (performance.measure spans: redraw, panels) are not the solver's
+  const long = await page.evaluate(() => {
+    const spans = performance.getEntriesByType("measure").map((m) => [m.startTime, m.startTime + m.duration]);
+    return window.__long.filter(([t, d]) => !spans.some(([a, b]) => t < b + 5 && t + d > a - 5)).map(([, d]) => d);
+  });
+  assert.ok(long.every((d) => d <= 50), `the page's thread was blocked outside its drawings: ${long.join(", ")} ms`);
   const r = await page.evaluate(() => ({ ...document.getElementById("solve-result").dataset, text: document.getElementById("solve-result").textContent }));
   assert.equal(r.status, "solved", r.text);
   assert.match(r.text, /smallest distance that meets it is [\d.]+ m/);
@@ -204,4 +208,75 @@ test("solve: the largest flow; a newer request overtakes an older one; a changed
   assert.deepEqual(session.consoleErrors, []);
   assert.deepEqual(session.offOrigin, []);
   assert.deepEqual(await session.cspViolations(), []);
+});
+
+/** Click `selector` and read the download it makes: {name, bytes}. */
+async function download(selector) {
+  const [d] = await Promise.all([page.waitForEvent("download"), page.click(selector)]);
+  return { name: d.suggestedFilename(), bytes: await readFile(await d.path()) };
+}
+
+test("traffic as counted: flow, axles and km/h beside u0 and v, in the link and the JSON export", async () => {
+  await page.click("#reset");
+  await settle(page);
+  await settle(page);
+  assert.equal(await page.inputValue("#flow"), "1080", "30 m/s · 3600/(50 m · 2)");
+  assert.equal(await page.inputValue("#axles"), "2");
+  assert.equal(await page.inputValue("#speed-kmh"), "108");
+  await commit(page, "#flow", "2000");
+  await settle(page);
+  assert.equal(await page.evaluate(() => window.groundvibExplorer.params().u0), 27, "u0 = 30·3600/(2000·2)");
+  assert.equal(await page.inputValue("#u0-number"), "27");
+  // more axles per vehicle, the same counted flow: u0 follows
+  await commit(page, "#axles", "3");
+  await settle(page);
+  assert.equal(await page.evaluate(() => window.groundvibExplorer.params().u0), 18);
+  assert.equal(await page.inputValue("#flow"), "2000");
+  await commit(page, "#speed-kmh", "72");
+  await settle(page);
+  assert.equal(await page.evaluate(() => window.groundvibExplorer.params().v), 20);
+  assert.equal(await page.inputValue("#v-number"), "20");
+  assert.equal(await page.inputValue("#flow"), "1333", "the flow follows v at the same u0");
+  assert.match(await page.textContent("#traffic-note"), /u₀ = v·3600\/\(flow·axles\)/);
+  // the u0 slider moves: the flow is derived again
+  await commit(page, "#u0-number", "36");
+  await settle(page);
+  assert.equal(await page.inputValue("#flow"), String(Number(((20 * 3600) / (36 * 3)).toPrecision(4))));
+  // the link
+  const hash = await page.evaluate(() => location.hash);
+  assert.match(hash, /(^#|&)axles=3(&|$)/, hash);
+  assert.match(hash, /u0=36/);
+  // bad entries, in plain words with the unit
+  await commit(page, "#flow", "-5");
+  assert.match(await page.textContent("#flow-error"), /The flow must be more than 0 vehicles per hour/);
+  await commit(page, "#axles", "2.5");
+  assert.match(await page.textContent("#axles-error"), /Axles per vehicle must be a whole number between 1 and 100/);
+  await commit(page, "#speed-kmh", "1000");
+  assert.match(await page.textContent("#speed-kmh-error"), /The speed must be between 7.2 and 288 km\/h/);
+  await page.keyboard.press("Escape");
+  await page.evaluate(() => document.activeElement.blur());
+  assert.equal(await page.evaluate(() => window.groundvibExplorer.params().u0), 36, "nothing changed");
+  // the JSON export: the view's traffic, and the CLI reads the file
+  const { bytes } = await download("#export-json");
+  const obj = JSON.parse(bytes.toString("utf8"));
+  assert.equal(obj.u0, 36);
+  assert.equal(obj.v, 20);
+  assert.deepEqual(obj.view.traffic, { flow_veh_h: (20 * 3600) / (36 * 3), axles: 3, speed_kmh: 72 });
+  const bin = await cli();
+  if (bin) {
+    const file = `${ROOT}target/e2e/traffic-export.json`;
+    await writeFile(file, bytes);
+    const out = run(bin, ["stats", "--params", file, "--quantity", "velocity"]);
+    const viaFlow = run(bin, ["stats", "--set", "v=20", "--flow", String((20 * 3600) / (36 * 3)), "--axles", "3", "--quantity", "velocity"]);
+    assert.ok(Math.abs(out.rms / viaFlow.rms - 1) < 1e-9, "the file's u0 and v are the CLI's --flow/--axles");
+  }
+  // a link with the axles, opened in another tab
+  const other = await session.open(`#axles=4&v=20`);
+  assert.equal(await other.inputValue("#axles"), "4");
+  assert.equal(await other.inputValue("#flow"), String((20 * 3600) / (50 * 4)));
+  await other.close();
+  const bad = await session.open(`#axles=0`);
+  assert.match(await bad.textContent("#url-note"), /axles per vehicle must be a whole number from 1 to 100/);
+  await bad.close();
+  assert.deepEqual(session.consoleErrors, []);
 });
