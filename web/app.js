@@ -20,6 +20,7 @@ import { setupTeach } from "./teach.js";
 import { setupMeasured } from "./measured.js";
 import { setupDecide } from "./decide.js";
 import { setupTraffic } from "./traffic.js";
+import { setupSummary } from "./summary.js";
 
 /** Source of the changes read from a link. */
 const LINK = "link";
@@ -132,6 +133,7 @@ function start(wasm) {
   const traffic = setupTraffic({ model, words, limits });
   const decide = setupDecide(wasm, { explorer, model, redraw, words, axles: traffic.axles });
   backend.addLayer(decide.draw);
+  setupSummary({ explorer, model, canvas, duration: decide.duration, words });
   if (embed) {
     document.body.classList.add("embed");
     for (const el of document.querySelectorAll("header, footer, main > section, .workbench > section:not(.plot):not(.controls)")) el.hidden = true;

@@ -280,3 +280,44 @@ test("traffic as counted: flow, axles and km/h beside u0 and v, in the link and 
   await bad.close();
   assert.deepEqual(session.consoleErrors, []);
 });
+
+test("the one-page summary: a self-contained HTML file with the engine's report, the PPV and the plot", async () => {
+  await page.click("#reset");
+  await settle(page);
+  await settle(page);
+  await commit(page, "#v-number", "25");
+  await settle(page);
+  const ticked = await page.$$eval("#criteria-list input:checked", (b) => b.map((x) => x.value));
+  const { name, bytes } = await download("#export-summary");
+  assert.equal(name, "groundvib-summary.html");
+  const html = bytes.toString("utf8");
+  assert.match(html, /^<!DOCTYPE html>/);
+  assert.ok(!/<script/i.test(html), "no script in the summary");
+  assert.ok(!/(src|href)="https?:\/\/(?!127\.0\.0\.1)/.test(html), "no request off the file");
+  assert.match(html, /<img alt="The ground PSD as plotted \(acceleration\)" src="data:image\/png;base64,/);
+  for (const text of ["Parameters", "One-third-octave bands (velocity)", "Time statistics of the velocity", "Caveats", "groundvib 0.1.0", "DIN 4150-3:1999 Table 1", "check against the standard", "Estimated PPV"]) {
+    assert.ok(html.includes(text), `${text} in the summary`);
+  }
+  assert.match(html, /<td>Vehicle speed<\/td><td>v<\/td><td class="n">25<\/td><td>m\/s<\/td>/);
+  const report = await page.evaluate((ids) => window.groundvibExplorer.report(ids, 60), ticked);
+  assert.equal(report.criteria.length, ticked.length);
+  for (const c of report.criteria) assert.ok(html.includes(c.label.replace(/&/g, "&amp;")), c.label);
+  const bin = await cli();
+  if (bin) {
+    const out = run(bin, ["report", "--set", "v=25", "--fmin", "0.5", "--fmax", "100", "--duration", "60", "--format", "json", ...ticked.flatMap((c) => ["--criterion", c])]);
+    const rel = Math.abs(report.time_statistics.expected_max / out.time_statistics.expected_max - 1);
+    assert.ok(rel < 1e-6, `expected max: page ${report.time_statistics.expected_max}, CLI ${out.time_statistics.expected_max}`);
+    assert.ok(Math.abs(report.overall.vdb - out.overall.vdb) < 1e-6);
+  }
+  assert.match(await page.textContent("#share-status"), /Summary made/);
+  await writeFile(`${ROOT}target/e2e/summary.html`, bytes);
+  // the print stylesheet: the plot and the readouts, no controls
+  await page.emulateMedia({ media: "print" });
+  const printed = await page.evaluate(() => {
+    const shown = (id) => getComputedStyle(document.getElementById(id)).display !== "none";
+    return { plot: shown("psd-plot"), readouts: shown("readouts"), sliders: shown("sliders"), summaryButton: shown("export-summary") };
+  });
+  await page.emulateMedia({ media: "screen" });
+  assert.deepEqual(printed, { plot: true, readouts: true, sliders: false, summaryButton: false });
+  assert.deepEqual(session.consoleErrors, []);
+});
