@@ -22,6 +22,9 @@ import { setupShare } from "./share-view.js";
 import { setupRailway } from "./railway.js";
 import { setupTeach } from "./teach.js";
 import { setupMeasured } from "./measured.js";
+import { setupDecide } from "./decide.js";
+import { setupTraffic } from "./traffic.js";
+import { setupSummary } from "./summary.js";
 
 /** Source of the changes read from a link. */
 const LINK = "link";
@@ -36,7 +39,7 @@ function start(wasm) {
   const DEFAULTS = wasm.defaults();
   const PRESETS = wasm.presets(); // vehicle and soil presets, track classes, railway fields
   const RAIL_DEFAULTS = PRESETS.railway_defaults;
-  const limits = wasm.limits(); // the engine's bounds and defaults
+  const limits = { ...wasm.limits(), ...wasm.traffic_limits() }; // the engine's bounds and defaults
   const words = createWords({ specs, sliders: SLIDERS, railFields: PRESETS.railway_fields });
   /** The binding's verdict on a whole state: null when it can be drawn, else a sentence. */
   const checkState = (s) => {
@@ -62,6 +65,7 @@ function start(wasm) {
       pins: [],
       pick: limits.picked_hz.default,
       receivers: [],
+      axles: limits.axles_default,
     },
     initial: {
       params: restored.params,
@@ -71,6 +75,7 @@ function start(wasm) {
       mode: restored.mode,
       railway: restored.railway,
       pick: restored.pick,
+      axles: restored.axles,
     },
     validate: bindingChecks(wasm),
   });
@@ -131,6 +136,10 @@ function start(wasm) {
   const teach = setupTeach(wasm, { explorer, model, redraw, defaults: DEFAULTS, words });
   backend.addLayer(teach.draw);
   const measured = setupMeasured(wasm, { explorer, model, redraw });
+  const traffic = setupTraffic({ model, words, limits });
+  const decide = setupDecide(wasm, { explorer, model, redraw, words, axles: traffic.axles });
+  backend.addLayer(decide.draw);
+  setupSummary({ explorer, model, canvas, duration: decide.duration, words });
   if (embed) {
     document.body.classList.add("embed");
     for (const el of document.querySelectorAll("header, footer, main > section, .workbench > section:not(.plot):not(.controls)")) el.hidden = true;
@@ -149,6 +158,7 @@ function start(wasm) {
         mode: read.mode || "road",
         railway: { ...RAIL_DEFAULTS, ...read.railway },
         pick: read.pick === undefined ? limits.picked_hz.default : read.pick,
+        axles: read.axles === undefined ? limits.axles_default : read.axles,
         pins: [],
       },
       { source: LINK },

@@ -31,6 +31,7 @@
 #![forbid(unsafe_code)]
 
 mod compute;
+mod decide;
 mod limits;
 mod pins;
 mod receivers;
@@ -55,6 +56,7 @@ use web_sys::HtmlCanvasElement;
 use compute::{model_of, Item, Part};
 
 pub use compute::compute_curve;
+pub use decide::solve_criterion;
 pub use groundvib_wasm_shared::convert::to_js_error as js_error;
 pub use groundvib_wasm_shared::convert::{params_from_js, Failure};
 pub use limits::{limits, DPR_MAX, DPR_MIN, MAX_RECORD_SAMPLES, PICK_DEFAULT_HZ, PICK_MAX_HZ};
