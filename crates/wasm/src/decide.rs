@@ -21,9 +21,11 @@ use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
-use groundvib_wasm_shared::convert::{self, canvas_error, option_error, params_from_js, state_error, to_js_error};
-use groundvib_wasm_shared::small::{self, Dash, Legend, Line, Marker, Small};
 use crate::Explorer;
+use groundvib_wasm_shared::convert::{
+    self, canvas_error, option_error, params_from_js, state_error, to_js_error,
+};
+use groundvib_wasm_shared::small::{self, Dash, Legend, Line, Marker, Small};
 
 /// Points of the exceedance-probability curves.
 const EXCEEDANCE_POINTS: usize = 160;
