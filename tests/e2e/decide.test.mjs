@@ -178,8 +178,9 @@ test("solve: the smallest distance for VC-E, in a worker; Apply sets the slider 
   const shown = Number(li.match(/is ([\d.]+) dB/)[1]);
   assert.ok(shown <= 0.05, `the margin shown: ${li}`);
   const margin = await page.evaluate(() => {
-    const b = window.groundvibExplorer.draw_bands(document.createElement("canvas"), document.createElement("canvas"), ["vc-e"]);
-    return b.criteria[0].margin_db;
+    // The engine's own report of the explorer's state (the bands panel draws in a worker).
+    const r = window.groundvibExplorer.report(["vc-e"], 60);
+    return r.criteria[0].margin_db;
   });
   assert.ok(Math.abs(margin) <= 0.05, `worst-band margin after Apply: ${margin} dB`);
 });
