@@ -7,14 +7,25 @@
 //! roughness point `γ = −ω/v`, where `S_z̈z̈ ∝ |β|^{4−n}`; a tiny core around it is integrated in
 //! closed form. Beyond `|γ| > ω/v_R` the integrand decays like `exp(−2a√(γ²−k²))` and the
 //! domain is cut where that factor falls below `e^{-120}`.
+//!
+//! Between neighbouring features the domain is split at the midpoint and each half gets the
+//! sinh map of its feature, which flattens a Rayleigh peak (`1/|κ|² ∝ 1/√((γ−k)²+α²)`) exactly
+//! and turns a vehicle Lorentzian into `sech t`. The closed form is then integrated by
+//! [`integrate_nested`]: the nested Gauss–Kronrod–Patterson rules 15 → 31 → 63 on each piece,
+//! each error estimated by the rule below it, with bisection only where 63 points do not meet
+//! the tolerance; the integrand ([`Eq6Closed`]) is evaluated a rule at a time with its
+//! frequency-independent factors hoisted. The literal form keeps the Gauss–Kronrod 7/15
+//! bisection of [`integrate`] (its numerically transformed kernel is interpolated linearly,
+//! which suits bisection better than higher orders).
 
 use crate::model::halfspace::{ClosedSq, HalfSpace, LiteralTransform};
 use crate::model::road::Road;
 use crate::model::traffic::{accel_field_psd, load_psd, Traffic};
 use crate::model::train::{Railway, TrainStream};
+use crate::model::vehicle::GainPoly;
 use crate::model::vehicle::{Vehicle, VehicleModes};
 use crate::params::Params;
-use crate::quad::{integrate, Integral, Map, Segment};
+use crate::quad::{integrate, integrate_nested, Integral, Integrand, Map, Pointwise, Segment};
 use crate::tolerances::{
     FEATURE_KEEP_FRACTION, GROUND_MAX_EVALS, GROUND_REL_TOL, ROUGHNESS_CORE_FRACTION, TAIL_EXPONENT,
 };
@@ -52,6 +63,93 @@ pub enum FeatureKind {
     Vehicle,
     /// The roughness point `γ = −ω/v` (zero road wavenumber).
     Roughness,
+}
+
+/// Most features of one frequency: two Rayleigh peaks, two vehicle modes on either side, the
+/// roughness point.
+const MAX_FEATURES: usize = 7;
+
+/// A sorted list of at most [`MAX_FEATURES`] features, without allocation.
+#[derive(Debug, Clone, Copy)]
+struct FeatureSet {
+    items: [Feature; MAX_FEATURES],
+    len: usize,
+}
+
+impl Default for FeatureSet {
+    fn default() -> Self {
+        Self {
+            items: [Feature {
+                center: 0.0,
+                width: 1.0,
+                kind: FeatureKind::Rayleigh,
+            }; MAX_FEATURES],
+            len: 0,
+        }
+    }
+}
+
+impl FeatureSet {
+    /// Append `g` (ignored when full, which the construction in [`Model::feature_set`] rules
+    /// out).
+    fn push(&mut self, g: Feature) {
+        if let Some(slot) = self.items.get_mut(self.len) {
+            *slot = g;
+            self.len += 1;
+        }
+    }
+
+    fn as_slice(&self) -> &[Feature] {
+        &self.items[..self.len]
+    }
+
+    fn as_mut_slice(&mut self) -> &mut [Feature] {
+        &mut self.items[..self.len]
+    }
+
+    fn last_mut(&mut self) -> Option<&mut Feature> {
+        self.as_mut_slice().last_mut()
+    }
+
+    fn retain(&mut self, keep: impl Fn(&Feature) -> bool) {
+        let mut n = 0;
+        for i in 0..self.len {
+            if keep(&self.items[i]) {
+                self.items[n] = self.items[i];
+                n += 1;
+            }
+        }
+        self.len = n;
+    }
+}
+
+/// The segments of one frequency: two per feature, or the one plain segment without features.
+#[derive(Debug, Clone, Copy)]
+struct Segments {
+    items: [Segment; 2 * MAX_FEATURES],
+    len: usize,
+}
+
+impl Default for Segments {
+    fn default() -> Self {
+        Self {
+            items: [Map::Identity.segment(0.0, 0.0); 2 * MAX_FEATURES],
+            len: 0,
+        }
+    }
+}
+
+impl Segments {
+    fn push(&mut self, s: Segment) {
+        if let Some(slot) = self.items.get_mut(self.len) {
+            *slot = s;
+            self.len += 1;
+        }
+    }
+
+    fn as_slice(&self) -> &[Segment] {
+        &self.items[..self.len]
+    }
 }
 
 /// The whole chain for one validated parameter set. Cheap to build; all methods infallible.
@@ -205,17 +303,24 @@ impl Model {
     /// The sharp features of the eq. (6) integrand at `ω` inside the truncated domain, sorted,
     /// and the domain half-width `Γ` (rad/m).
     pub fn features(&self, omega: f64) -> (Vec<Feature>, f64) {
+        let (f, big_gamma) = self.feature_set(omega);
+        (f.as_slice().to_vec(), big_gamma)
+    }
+
+    /// [`Model::features`] without allocation (the quadrature's per-frequency plan).
+    fn feature_set(&self, omega: f64) -> (FeatureSet, f64) {
         let (k, alpha) = self.halfspace.wavenumber(omega);
         let big_gamma = k + TAIL_EXPONENT / (2.0 * self.a);
         let v = self.traffic.v;
-        let kabs = k.hypot(alpha);
+        // |k*| (k and α are far from overflow for every valid parameter set).
+        let kabs = (k * k + alpha * alpha).sqrt();
         let c = (k * k - alpha * alpha).max(0.0).sqrt();
         let wr = if c > 0.0 {
             (k * alpha / c).min(kabs)
         } else {
             kabs
         };
-        let mut f = Vec::with_capacity(8);
+        let mut f = FeatureSet::default();
         f.push(Feature {
             center: c,
             width: wr,
@@ -246,6 +351,7 @@ impl Model {
         // Roughness point: its sinh width is the analytic core half-width.
         let s0 = -omega / v;
         let near = f
+            .as_slice()
             .iter()
             .map(|g| (g.center - s0).abs() + g.width)
             .fold(omega / v, f64::min);
@@ -255,11 +361,12 @@ impl Model {
             kind: FeatureKind::Roughness,
         });
         f.retain(|g| g.center.abs() < big_gamma && g.width.is_finite());
-        f.sort_by(|x, y| x.center.total_cmp(&y.center));
+        f.as_mut_slice()
+            .sort_by(|x, y| x.center.total_cmp(&y.center));
         // Merge features closer than the narrower width: keep the narrowest (the roughness
         // point wins, since its core is handled separately).
-        let mut merged: Vec<Feature> = Vec::with_capacity(f.len());
-        for g in f {
+        let mut merged = FeatureSet::default();
+        for &g in f.as_slice() {
             if let Some(last) = merged.last_mut() {
                 if (g.center - last.center).abs() <= last.width.min(g.width) {
                     if g.kind == FeatureKind::Roughness
@@ -283,53 +390,70 @@ impl Model {
     /// number of integrand probes spent.
     fn significant(
         &self,
-        features: Vec<Feature>,
+        features: FeatureSet,
         omega: f64,
-        f: &impl Fn(f64) -> f64,
+        probe: &impl Fn(&[f64], &mut [f64]),
         rel_tol: f64,
-    ) -> (Vec<Feature>, usize) {
+    ) -> (FeatureSet, usize) {
         let (k, _) = self.halfspace.wavenumber(omega);
-        let score = |i: usize| {
-            let g = &features[i];
+        let all = features.as_slice();
+        // Probe points: each peak's centre; beside the roughness point (a zero or a
+        // singularity, not a peak) at half the gap to the nearest peak on either side; and the
+        // broadside γ = 0. All in one batch.
+        let mut x = [0.0f64; MAX_FEATURES + 2];
+        let mut n = 0;
+        let mut gaps = [0.0f64; MAX_FEATURES];
+        for (g, gap) in all.iter().zip(gaps.iter_mut()) {
             if g.kind == FeatureKind::Roughness {
-                // A zero or a singularity, not a peak: probe beside it.
-                let gap = features
+                *gap = all
                     .iter()
                     .filter(|h| h.kind != FeatureKind::Roughness)
                     .map(|h| (h.center - g.center).abs())
                     .fold(omega / self.traffic.v, f64::min);
-                f(g.center + 0.5 * gap).max(f(g.center - 0.5 * gap)) * gap
+                x[n] = g.center + 0.5 * *gap;
+                x[n + 1] = g.center - 0.5 * *gap;
+                n += 2;
             } else {
-                f(g.center) * g.width
+                x[n] = g.center;
+                n += 1;
             }
-        };
-        let scores: Vec<f64> = (0..features.len()).map(|i| score(i).max(0.0)).collect();
-        let probes = features.len()
-            + features
-                .iter()
-                .filter(|g| g.kind == FeatureKind::Roughness)
-                .count()
-            + 1;
-        let reference = scores.iter().copied().fold(f(0.0) * k, f64::max);
+        }
+        x[n] = 0.0;
+        n += 1;
+        let mut y = [0.0f64; MAX_FEATURES + 2];
+        probe(&x[..n], &mut y[..n]);
+        let mut scores = [0.0f64; MAX_FEATURES];
+        let mut j = 0;
+        for ((g, gap), s) in all.iter().zip(gaps).zip(scores.iter_mut()) {
+            let score = if g.kind == FeatureKind::Roughness {
+                j += 2;
+                y[j - 2].max(y[j - 1]) * gap
+            } else {
+                j += 1;
+                y[j - 1] * g.width
+            };
+            *s = score.max(0.0);
+        }
+        let scores = &scores[..all.len()];
+        let reference = scores.iter().copied().fold(y[n - 1] * k, f64::max);
         let keep_singular = self.road.low_wavenumber_asymptote().1 >= 4.0;
-        let kept = features
-            .into_iter()
-            .zip(scores)
-            .filter(|(g, s)| {
-                (keep_singular && g.kind == FeatureKind::Roughness)
-                    || reference.is_nan()
-                    || reference <= 0.0
-                    || *s >= FEATURE_KEEP_FRACTION * rel_tol * reference
-            })
-            .map(|(g, _)| g)
-            .collect();
-        (kept, probes)
+        let mut kept = FeatureSet::default();
+        for (g, s) in all.iter().zip(scores) {
+            if (keep_singular && g.kind == FeatureKind::Roughness)
+                || reference.is_nan()
+                || reference <= 0.0
+                || *s >= FEATURE_KEEP_FRACTION * rel_tol * reference
+            {
+                kept.push(*g);
+            }
+        }
+        (kept, n)
     }
 
     /// Integration segments for eq. (6): between neighbouring features split at the midpoint,
     /// each half under the sinh map of its feature; the roughness core excluded.
-    fn segments(&self, features: &[Feature], big_gamma: f64) -> Vec<Segment> {
-        let mut segs = Vec::with_capacity(2 * features.len() + 2);
+    fn segments(&self, features: &[Feature], big_gamma: f64) -> Segments {
+        let mut segs = Segments::default();
         let start = |g: &Feature| {
             if g.kind == FeatureKind::Roughness {
                 g.width
@@ -400,31 +524,21 @@ impl Model {
     /// mass spectrum at `κ = ω/v` (kg²/(m·rad); e.g. trains,
     /// [`crate::model::train::TrainStream::mass_psd`]). The mass spectrum enters eq. (10) only at
     /// `ω/v`, so it factors out of the wavenumber integral.
+    ///
+    /// The quadrature is [`integrate_nested`] on the segments of [`Model::features`] (module
+    /// docs): it meets `rel_tol` by its error estimate, raising the order of a piece first and
+    /// bisecting a piece only where the 63-point rule still misses; `converged = false` reports
+    /// an estimate that stayed above the tolerance within [`GROUND_MAX_EVALS`].
     pub fn ground_displacement_psd_mass(&self, omega: f64, s_mm: f64, rel_tol: f64) -> Integral {
-        let (features, big_gamma) = self.features(omega);
-        let g = ClosedSq::new(&self.halfspace, self.a, omega);
-        let v = self.traffic.v;
-        let mass = s_mm / v;
-        let pre = TAU * TAU * mass;
-        let shift = omega / v;
-        let road = self.road;
-        let veh = self.vehicle;
-        let f = |gamma: f64| {
-            let beta = gamma + shift;
-            let (gn, gd) = g.parts(gamma);
-            let (hn, hd) = veh.gain_sq_parts(v * beta);
-            if road.track.is_none() && road.n == 2.0 {
-                let b = beta / road.gamma0;
-                pre * road.s_y0 * gn * hn / (gd * hd * b * b)
-            } else {
-                pre * gn * hn / (gd * hd) * road.psd(beta)
-            }
-        };
-        let (features, probes) = self.significant(features, omega, &f, rel_tol);
-        let segs = self.segments(&features, big_gamma);
-        let mut out = integrate(f, &segs, rel_tol, 0.0, GROUND_MAX_EVALS);
+        let (features, big_gamma) = self.feature_set(omega);
+        let eq6 = Eq6Closed::new(self, omega, s_mm);
+        let probe = |x: &[f64], y: &mut [f64]| eq6.eval(x, y);
+        let (features, probes) = self.significant(features, omega, &probe, rel_tol);
+        let segs = self.segments(features.as_slice(), big_gamma);
+        let mut out = integrate_nested(&eq6, segs.as_slice(), rel_tol, 0.0, GROUND_MAX_EVALS);
         out.evaluations += probes;
-        out.value += self.roughness_core(&features, s_mm, |x| g.eval(x));
+        let g = ClosedSq::new(&self.halfspace, self.a, omega);
+        out.value += self.roughness_core(features.as_slice(), s_mm, |x| g.eval(x));
         out
     }
 
@@ -435,15 +549,16 @@ impl Model {
         omega: f64,
         planner: &mut rustfft::FftPlanner<f64>,
     ) -> Integral {
-        let (features, big_gamma) = self.features(omega);
+        let (features, big_gamma) = self.feature_set(omega);
         let lt = LiteralTransform::new(&self.halfspace, self.a, omega, planner);
         let f = |gamma: f64| TAU * TAU * lt.eval(gamma).norm_sqr() * self.load_psd(gamma, omega);
-        let (features, probes) = self.significant(features, omega, &f, GROUND_REL_TOL);
-        let segs = self.segments(&features, big_gamma);
-        let mut out = integrate(f, &segs, GROUND_REL_TOL, 0.0, GROUND_MAX_EVALS);
+        let probe = |x: &[f64], y: &mut [f64]| Pointwise(f).eval(x, y);
+        let (features, probes) = self.significant(features, omega, &probe, GROUND_REL_TOL);
+        let segs = self.segments(features.as_slice(), big_gamma);
+        let mut out = integrate(f, segs.as_slice(), GROUND_REL_TOL, 0.0, GROUND_MAX_EVALS);
         out.evaluations += probes;
         let s_mm = self.mass_psd(omega / self.traffic.v);
-        out.value += self.roughness_core(&features, s_mm, |x| lt.eval(x).norm_sqr());
+        out.value += self.roughness_core(features.as_slice(), s_mm, |x| lt.eval(x).norm_sqr());
         out
     }
 
@@ -451,15 +566,124 @@ impl Model {
     /// no sharp features of its own, by the same quadrature (used for the incoherent line-source
     /// check, where `s = q/2π`).
     pub fn ground_psd_for_load(&self, omega: f64, s: impl Fn(f64) -> f64) -> Integral {
-        let (features, big_gamma) = self.features(omega);
-        let segs = self.segments(&features, big_gamma);
+        let (features, big_gamma) = self.feature_set(omega);
+        let segs = self.segments(features.as_slice(), big_gamma);
         let g = ClosedSq::new(&self.halfspace, self.a, omega);
-        integrate(
-            |x| TAU * TAU * g.eval(x) * s(x),
-            &segs,
+        integrate_nested(
+            &Pointwise(|x| TAU * TAU * g.eval(x) * s(x)),
+            segs.as_slice(),
             GROUND_REL_TOL,
             0.0,
             GROUND_MAX_EVALS,
         )
+    }
+}
+
+/// The closed-form eq. (6) integrand at one frequency,
+/// `(2π)² |G(a,γ,ω)|² S_pp(γ,ω)` with `|G|² = |C|² e^{2a Im κ}/(π²|κ|²)` (eq. 5.1 in closed
+/// form, `κ = √(k*² − γ²)`, `Im κ ≤ 0`) and `S_pp = S_mm(ω/v)/v · |H_z̈y(vβ)|² S_yy(β)`,
+/// `β = γ + ω/v` (eqs. 7–10 as corrected), in m³·s/rad.
+///
+/// Everything that does not depend on `γ` is computed once: `(2π)² S_mm/v · |C|²/π²` (times
+/// `S_y0 γ0²` for the eq. 7 road with `n = 2`, whose roughness is then `1/β²`), the
+/// coefficients of `k*²` and of the vehicle's `|H|²` ([`GainPoly`]). Per point this leaves two
+/// square roots and one exponential for `|G|²`, two polynomials for `|H|²` and two divisions.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Eq6Closed {
+    /// `(2π)² S_mm(ω/v)/v · |C(ω)|²/π²` (`· S_y0 γ0²` when `power2`).
+    pre: f64,
+    /// `Re k*² = k² − α²`.
+    z_re0: f64,
+    /// `(Im k*²)² = (2kα)²`.
+    z_im_sq: f64,
+    /// `2a`.
+    two_a: f64,
+    /// `ω/v`.
+    shift: f64,
+    /// `v`.
+    v: f64,
+    gain: GainPoly,
+    road: Road,
+    /// The eq. (7) road with `n = 2`: `S_yy(β) = S_y0 γ0²/β²`.
+    power2: bool,
+}
+
+impl Eq6Closed {
+    /// The integrand of `model` at `omega` with the mass spectrum value `s_mm` at `ω/v`.
+    pub(crate) fn new(model: &Model, omega: f64, s_mm: f64) -> Self {
+        let hs = &model.halfspace;
+        let (k, alpha) = hs.wavenumber(omega);
+        let v = model.traffic.v;
+        let road = model.road;
+        let power2 = road.track.is_none() && road.n == 2.0;
+        let c_sq_over_pi2 = hs.prefactor(omega).norm_sqr() / (core::f64::consts::PI.powi(2));
+        let mut pre = TAU * TAU * (s_mm / v) * c_sq_over_pi2;
+        if power2 {
+            pre *= road.s_y0 * road.gamma0 * road.gamma0;
+        }
+        let z_im = -2.0 * k * alpha;
+        Self {
+            pre,
+            z_re0: k * k - alpha * alpha,
+            z_im_sq: z_im * z_im,
+            two_a: 2.0 * model.a,
+            shift: omega / v,
+            v,
+            gain: GainPoly::new(&model.vehicle),
+            road,
+            power2,
+        }
+    }
+}
+
+impl Integrand for Eq6Closed {
+    /// The integrand at each `γ` of `x` (rad/m), in passes over chunks of the batch (square
+    /// roots and divisions, then the exponentials, then the polynomials), so that independent
+    /// points overlap instead of waiting on one another.
+    fn eval(&self, x: &[f64], y: &mut [f64]) {
+        const CHUNK: usize = 32;
+        for (xc, yc) in x.chunks(CHUNK).zip(y.chunks_mut(CHUNK)) {
+            let n = xc.len();
+            // |κ|² = |k*² − γ²| and 2a Im κ = −2a √((|z| − Re z)/2), the latter as
+            // (Im z)²/(2(|z| + Re z)) where Re z > 0 to avoid cancellation.
+            let mut kappa_sq = [0.0f64; CHUNK];
+            let mut exponent = [0.0f64; CHUNK];
+            for i in 0..n {
+                let gamma = xc[i];
+                let zr = self.z_re0 - gamma * gamma;
+                let m = (zr * zr + self.z_im_sq).sqrt();
+                let d = if zr > 0.0 {
+                    self.z_im_sq / (m + zr)
+                } else {
+                    m - zr
+                };
+                kappa_sq[i] = m;
+                exponent[i] = -self.two_a * (0.5 * d).sqrt();
+            }
+            let mut decay = [0.0f64; CHUNK];
+            for i in 0..n {
+                decay[i] = exponent[i].exp();
+            }
+            if self.power2 && self.gain.is_road() {
+                // The default case, without branches (the loop vectorises).
+                for i in 0..n {
+                    let beta = xc[i] + self.shift;
+                    let w = self.v * beta;
+                    let (hn, hd) = self.gain.parts_road(w * w);
+                    yc[i] = self.pre * decay[i] * hn / (kappa_sq[i] * hd * beta * beta);
+                }
+            } else {
+                for i in 0..n {
+                    let beta = xc[i] + self.shift;
+                    let w = self.v * beta;
+                    let (hn, hd) = self.gain.parts(w * w);
+                    yc[i] = if self.power2 {
+                        self.pre * decay[i] * hn / (kappa_sq[i] * hd * beta * beta)
+                    } else {
+                        self.pre * decay[i] * hn / (kappa_sq[i] * hd) * self.road.psd(beta)
+                    };
+                }
+            }
+        }
     }
 }

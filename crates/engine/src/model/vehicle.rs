@@ -116,25 +116,7 @@ impl Vehicle {
     /// `|N|² = |B|² |(1+μ)A − μx|²`).
     #[inline]
     pub fn gain_sq_parts(&self, omega: f64) -> (f64, f64) {
-        let x = omega * omega;
-        let mu = self.mu;
-        let a0 = self.omega1 * self.omega1;
-        let a1 = 2.0 * self.xi1 * self.omega1;
-        let b0 = mu * self.omega2 * self.omega2;
-        let b1 = 2.0 * mu * self.xi2 * self.omega2;
-        let m1 = 1.0 + mu;
-        let det_re = (mu * x - (a1 * b1 + m1 * a0 + b0)) * x + a0 * b0;
-        let det_im = (a0 * b1 + a1 * b0) - x * (m1 * a1 + b1);
-        let t = m1 * a0 - mu * x;
-        let den = det_re * det_re + x * det_im * det_im;
-        if self.mu_w == 0.0 {
-            let num = x * x * (b0 * b0 + b1 * b1 * x) * (t * t + m1 * m1 * a1 * a1 * x);
-            return (num, den);
-        }
-        // N = B T + μ_w det with B = b0 + i b1 ω, T = t + i m1 a1 ω, det = det_re + i ω det_im.
-        let n_re = b0 * t - b1 * m1 * a1 * x + self.mu_w * det_re;
-        let n_im = b1 * t + b0 * m1 * a1 + self.mu_w * det_im;
-        (x * x * (n_re * n_re + x * n_im * n_im), den)
+        GainPoly::new(self).parts(omega * omega)
     }
 
     /// Displacements `(X1/Y, X2/Y)` of body and wheel (for checks and teaching).
@@ -198,6 +180,97 @@ impl Vehicle {
             undamped_hz,
             damped,
         }
+    }
+}
+
+/// The coefficients of [`Vehicle::gain_sq_parts`] (`|H_z̈y|² = num/den` as real polynomials in
+/// `x = ω²`, Fig. 2), computed once so that the eq. (6) integrand evaluates only the
+/// polynomials.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct GainPoly {
+    mu: f64,
+    mu_w: f64,
+    /// `a0 = ω1²`.
+    a0: f64,
+    /// `b0 = μ ω2²`.
+    b0: f64,
+    /// `b1 = 2 μ ξ2 ω2`.
+    b1: f64,
+    /// `m1 a1 = (1 + μ) 2 ξ1 ω1`.
+    m1a1: f64,
+    /// `a0 b0`, `a1 b1 + m1 a0 + b0`, `a0 b1 + a1 b0`, `m1 a1 + b1`, `m1 a0`: the determinant's
+    /// coefficients.
+    a0b0: f64,
+    det_x: f64,
+    det_im0: f64,
+    det_im1: f64,
+    m1a0: f64,
+    /// `b0²`, `b1²`, `m1² a1²`: the numerator's.
+    b0_sq: f64,
+    b1_sq: f64,
+    m1a1_sq: f64,
+}
+
+impl GainPoly {
+    /// From `A = a0 + i a1 ω`, `B = b0 + i b1 ω` of the equations of motion (module docs).
+    pub(crate) fn new(v: &Vehicle) -> Self {
+        let mu = v.mu;
+        let a0 = v.omega1 * v.omega1;
+        let a1 = 2.0 * v.xi1 * v.omega1;
+        let b0 = mu * v.omega2 * v.omega2;
+        let b1 = 2.0 * mu * v.xi2 * v.omega2;
+        let m1 = 1.0 + mu;
+        Self {
+            mu,
+            mu_w: v.mu_w,
+            a0,
+            b0,
+            b1,
+            m1a1: m1 * a1,
+            a0b0: a0 * b0,
+            det_x: a1 * b1 + m1 * a0 + b0,
+            det_im0: a0 * b1 + a1 * b0,
+            det_im1: m1 * a1 + b1,
+            m1a0: m1 * a0,
+            b0_sq: b0 * b0,
+            b1_sq: b1 * b1,
+            m1a1_sq: m1 * m1 * a1 * a1,
+        }
+    }
+
+    /// Whether there is no wheelset (`μ_w = 0`, every road vehicle): then
+    /// [`GainPoly::parts_road`] applies.
+    pub(crate) fn is_road(&self) -> bool {
+        self.mu_w == 0.0
+    }
+
+    /// [`GainPoly::parts`] for `μ_w = 0`: `|N|² = |B|² |(1+μ)A − μx|²`.
+    #[inline]
+    pub(crate) fn parts_road(&self, x: f64) -> (f64, f64) {
+        let det_re = (self.mu * x - self.det_x) * x + self.a0b0;
+        let det_im = self.det_im0 - x * self.det_im1;
+        let t = self.m1a0 - self.mu * x;
+        let den = det_re * det_re + x * det_im * det_im;
+        let num = x * x * (self.b0_sq + self.b1_sq * x) * (t * t + self.m1a1_sq * x);
+        (num, den)
+    }
+
+    /// `(num, den)` at `x = ω²`: `det = AB − x((1+μ)A + B) + μx²` and
+    /// `N = B((1+μ)A − μx) + μ_w det`, so that `|H|² = x² |N|² / |det|²` (with `μ_w = 0`,
+    /// `|N|² = |B|² |(1+μ)A − μx|²`).
+    #[inline]
+    pub(crate) fn parts(&self, x: f64) -> (f64, f64) {
+        if self.mu_w == 0.0 {
+            return self.parts_road(x);
+        }
+        let det_re = (self.mu * x - self.det_x) * x + self.a0b0;
+        let det_im = self.det_im0 - x * self.det_im1;
+        let t = self.m1a0 - self.mu * x;
+        let den = det_re * det_re + x * det_im * det_im;
+        // N = B T + μ_w det with B = b0 + i b1 ω, T = t + i m1 a1 ω, det = det_re + i ω det_im.
+        let n_re = self.b0 * t - self.b1 * self.m1a1 * x + self.mu_w * det_re;
+        let n_im = self.b1 * t + self.b0 * self.m1a1 + self.mu_w * det_im;
+        (x * x * (n_re * n_re + x * n_im * n_im), den)
     }
 }
 
