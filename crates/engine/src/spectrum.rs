@@ -435,33 +435,69 @@ impl Model {
         convention: Convention,
         method: Method,
     ) -> Curve {
+        self.curve_on(grid, quantity, convention, method, 1)
+    }
+
+    /// [`Model::curve`] with the frequencies split into contiguous blocks over `threads`
+    /// threads (`std::thread::scope`); the result is bit-identical to [`Model::curve`], since
+    /// every frequency is computed by the same code whichever thread runs it. Grids shorter
+    /// than [`PARALLEL_MIN_POINTS`], `threads <= 1`, and wasm32 (no threads) run on the
+    /// calling thread.
+    ///
+    /// ```
+    /// use groundvib_engine::{Convention, FrequencyGrid, Method, Model, Params, Quantity};
+    /// let m = Model::new(&Params::paper());
+    /// let g = FrequencyGrid::log_spaced(0.5, 100.0, 200).unwrap();
+    /// let (q, c) = (Quantity::Acceleration, Convention::OneSidedHz);
+    /// let serial = m.curve(&g, q, c, Method::ClosedForm);
+    /// assert_eq!(m.curve_parallel(&g, q, c, Method::ClosedForm, 4), serial);
+    /// ```
+    pub fn curve_parallel(
+        &self,
+        grid: &FrequencyGrid,
+        quantity: Quantity,
+        convention: Convention,
+        method: Method,
+        threads: usize,
+    ) -> Curve {
+        self.curve_on(grid, quantity, convention, method, threads)
+    }
+
+    /// [`Model::curve`] on `threads` threads (see [`Model::curve_parallel`]).
+    fn curve_on(
+        &self,
+        grid: &FrequencyGrid,
+        quantity: Quantity,
+        convention: Convention,
+        method: Method,
+        threads: usize,
+    ) -> Curve {
         if let Some(t) = self.trains() {
-            return self.rail_curve(t, grid, quantity, convention);
+            return self.rail_curve(t, grid, quantity, convention, threads);
         }
-        let mut planner = rustfft::FftPlanner::new();
-        let mut psd = Vec::with_capacity(grid.hz().len());
-        let mut evaluations = Vec::with_capacity(grid.hz().len());
-        let mut converged = true;
-        for &f in grid.hz() {
-            let w = TAU * f;
-            let r = match method {
-                Method::ClosedForm => self.ground_displacement_psd(w),
-                Method::Literal => self.ground_displacement_psd_literal(w, &mut planner),
-            };
-            converged &= r.converged;
-            evaluations.push(r.evaluations);
-            psd.push(finite_or_zero(
-                r.value * quantity.factor(w) * convention.factor(),
-            ));
-        }
+        let f = grid.hz();
+        let points = in_blocks(f.len(), threads, |range| {
+            let mut planner = rustfft::FftPlanner::new();
+            range
+                .map(|i| {
+                    let w = TAU * f[i];
+                    let r = match method {
+                        Method::ClosedForm => self.ground_displacement_psd(w),
+                        Method::Literal => self.ground_displacement_psd_literal(w, &mut planner),
+                    };
+                    let y = finite_or_zero(r.value * quantity.factor(w) * convention.factor());
+                    (y, r.evaluations, r.converged)
+                })
+                .collect()
+        });
         Curve {
-            frequency_hz: grid.hz().to_vec(),
-            psd,
+            frequency_hz: f.to_vec(),
+            psd: points.iter().map(|p| p.0).collect(),
             unit: convention.unit(quantity),
             quantity,
             convention,
-            evaluations,
-            converged,
+            evaluations: points.iter().map(|p| p.1).collect(),
+            converged: points.iter().all(|p| p.2),
             cell_averaged: false,
         }
     }
@@ -469,29 +505,29 @@ impl Model {
     /// [`Model::curve`] in railway mode: eq. (6) per unit mass spectrum at the grid
     /// frequencies, interpolated as a power law between them, times the trains' mass spectrum
     /// sampled densely across each cell ([`TrainStream::cell_samples`]); each value is the
-    /// cell's mean.
+    /// cell's mean. Both passes are split over `threads` ([`Model::curve_parallel`]).
     fn rail_curve(
         &self,
         trains: &TrainStream,
         grid: &FrequencyGrid,
         quantity: Quantity,
         convention: Convention,
+        threads: usize,
     ) -> Curve {
         let f = grid.hz();
         let v = self.traffic().v;
-        let mut evaluations = Vec::with_capacity(f.len());
-        let mut converged = true;
         // Per unit mass spectrum, already in the output quantity and convention.
-        let unit: Vec<f64> = f
-            .iter()
-            .map(|&fi| {
-                let w = TAU * fi;
-                let r = self.ground_displacement_psd_mass(w, 1.0, GROUND_REL_TOL);
-                converged &= r.converged;
-                evaluations.push(r.evaluations);
-                finite_or_zero(r.value * quantity.factor(w) * convention.factor())
-            })
-            .collect();
+        let points = in_blocks(f.len(), threads, |range| {
+            range
+                .map(|i| {
+                    let w = TAU * f[i];
+                    let r = self.ground_displacement_psd_mass(w, 1.0, GROUND_REL_TOL);
+                    let y = finite_or_zero(r.value * quantity.factor(w) * convention.factor());
+                    (y, r.evaluations, r.converged)
+                })
+                .collect()
+        });
+        let unit: Vec<f64> = points.iter().map(|p| p.0).collect();
         let edges = cell_edges(f);
         let n = f.len();
         let interp = |x: f64, i: usize| {
@@ -511,28 +547,30 @@ impl Model {
             let t = (x / f[j]).ln() / (f[j + 1] / f[j]).ln();
             y0 * (y1 / y0).powf(t)
         };
-        let psd = (0..n)
-            .map(|i| {
-                let (lo, hi) = (edges[i], edges[i + 1]);
-                let m = trains.cell_samples(TAU * lo / v, TAU * hi / v);
-                let h = (hi - lo) / m as f64;
-                let sum: f64 = (0..m)
-                    .map(|s| {
-                        let x = lo + (s as f64 + 0.5) * h;
-                        interp(x, i) * trains.mass_psd(TAU * x / v)
-                    })
-                    .sum();
-                finite_or_zero(sum / m as f64)
-            })
-            .collect();
+        let psd = in_blocks(n, threads, |range| {
+            range
+                .map(|i| {
+                    let (lo, hi) = (edges[i], edges[i + 1]);
+                    let m = trains.cell_samples(TAU * lo / v, TAU * hi / v);
+                    let h = (hi - lo) / m as f64;
+                    let sum: f64 = (0..m)
+                        .map(|s| {
+                            let x = lo + (s as f64 + 0.5) * h;
+                            interp(x, i) * trains.mass_psd(TAU * x / v)
+                        })
+                        .sum();
+                    finite_or_zero(sum / m as f64)
+                })
+                .collect()
+        });
         Curve {
             frequency_hz: f.to_vec(),
             psd,
             unit: convention.unit(quantity),
             quantity,
             convention,
-            evaluations,
-            converged,
+            evaluations: points.iter().map(|p| p.1).collect(),
+            converged: points.iter().all(|p| p.2),
             cell_averaged: true,
         }
     }
@@ -714,6 +752,52 @@ pub fn rms_vs_distance(
         out.push((d, c.band_rms(f_lo, f_hi)));
     }
     Ok(out)
+}
+
+/// Shortest grid that [`Model::curve_parallel`] splits over threads: below it, starting the
+/// threads costs more than they save (a frequency takes a few microseconds).
+pub const PARALLEL_MIN_POINTS: usize = 64;
+
+/// `work` over `0..n` in contiguous blocks, one per thread (at most `threads`, each at least
+/// [`PARALLEL_MIN_POINTS`] / 2 long), the blocks' results concatenated in order; on the calling
+/// thread when one block would do. A panic in a block (an engine bug: the model is
+/// infallible) is passed on to the caller.
+#[cfg(not(target_arch = "wasm32"))]
+fn in_blocks<T: Send>(
+    n: usize,
+    threads: usize,
+    work: impl Fn(core::ops::Range<usize>) -> Vec<T> + Sync,
+) -> Vec<T> {
+    let blocks = threads.min(n / (PARALLEL_MIN_POINTS / 2)).max(1);
+    if blocks == 1 || n < PARALLEL_MIN_POINTS {
+        return work(0..n);
+    }
+    let size = n.div_ceil(blocks);
+    std::thread::scope(|scope| {
+        let work = &work;
+        let handles: Vec<_> = (0..n)
+            .step_by(size)
+            .map(|lo| scope.spawn(move || work(lo..(lo + size).min(n))))
+            .collect();
+        let mut out = Vec::with_capacity(n);
+        for h in handles {
+            match h.join() {
+                Ok(block) => out.extend(block),
+                Err(panic) => std::panic::resume_unwind(panic),
+            }
+        }
+        out
+    })
+}
+
+/// wasm32 has no threads: one block on the calling thread.
+#[cfg(target_arch = "wasm32")]
+fn in_blocks<T>(
+    n: usize,
+    _threads: usize,
+    work: impl Fn(core::ops::Range<usize>) -> Vec<T>,
+) -> Vec<T> {
+    work(0..n)
 }
 
 /// `y` when it is finite and positive, else 0: the one clamp of every PSD and RMS output, so

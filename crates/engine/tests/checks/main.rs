@@ -17,6 +17,7 @@ mod docs;
 mod halfspace;
 mod method_ii;
 mod monte_carlo;
+mod parallel;
 mod railway;
 mod reference;
 #[cfg(not(target_arch = "wasm32"))]
