@@ -199,6 +199,10 @@ pub struct PsdArgs {
         allow_negative_numbers = true
     )]
     pub wheelset_ratio: Option<f64>,
+    /// Threads that share a log-spaced axis [default: every core]; the numbers are the same
+    /// for any count (grids under 64 points run on one thread).
+    #[arg(long, value_name = "N")]
+    pub threads: Option<usize>,
 }
 
 /// `--quantity` values.
@@ -531,6 +535,20 @@ pub fn railway_config(settings: &str) -> Result<RailwayConfig, Failure> {
     Ok(config)
 }
 
+/// The threads of `--threads`, else every core the system reports (one if it cannot tell).
+///
+/// # Errors
+/// [`Failure::Input`] for `--threads 0`.
+pub fn threads(a: &PsdArgs) -> Result<usize, Failure> {
+    match a.threads {
+        Some(0) => Err(Failure::Input(
+            "--threads 0: at least one thread is needed".to_owned(),
+        )),
+        Some(n) => Ok(n),
+        None => Ok(std::thread::available_parallelism().map_or(1, |n| n.get())),
+    }
+}
+
 /// A train or railway model's curve: the PSD at each of `--freqs` (lines and all), or on a
 /// log axis the mean over each cell (so the lines keep their power).
 fn line_curve(model: &Model, a: &PsdArgs) -> Result<Curve, Failure> {
@@ -549,7 +567,7 @@ fn line_curve(model: &Model, a: &PsdArgs) -> Result<Curve, Failure> {
             cell_averaged: false,
         }
     } else {
-        model.curve(&grid, q, c, Method::ClosedForm)
+        model.curve_parallel(&grid, q, c, Method::ClosedForm, threads(a)?)
     })
 }
 
@@ -654,11 +672,12 @@ fn psd(a: &PsdArgs) -> Result<Output, Failure> {
     } else {
         let grid = frequency_grid(a)?;
         let model = Model::new(&params);
-        let curve = model.curve(
+        let curve = model.curve_parallel(
             &grid,
             a.quantity.engine(),
             a.spectrum.engine(),
             a.method.engine(),
+            threads(a)?,
         );
         (curve, value_name(&a.method))
     };
@@ -878,4 +897,30 @@ fn train_stream(spec: &str, headway: Option<f64>, w0: f64) -> Result<train::Trai
         .map_err(|e| Failure::Input(format!("--train `{spec}`: {e}")))?;
     let h = headway.unwrap_or(10.0 * t.length_m());
     train::TrainStream::new(t, h).map_err(|e| Failure::Input(format!("--headway: {e}")))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn stdout(args: &[&str]) -> String {
+        match run(std::iter::once("groundvib").chain(args.iter().copied())) {
+            Ok(out) => out.stdout,
+            Err(e) => panic!("{args:?}: {}", e.message()),
+        }
+    }
+
+    #[test]
+    fn any_thread_count_gives_the_same_output() {
+        let one = stdout(&["psd", "--points", "300", "--threads", "1"]);
+        assert_eq!(one, stdout(&["psd", "--points", "300", "--threads", "3"]));
+        assert_eq!(one, stdout(&["psd", "--points", "300"]));
+        let rail = ["psd", "--railway", "", "--points", "200"];
+        let one = stdout(&[&rail[..], &["--threads", "1"]].concat());
+        assert_eq!(one, stdout(&[&rail[..], &["--threads", "2"]].concat()));
+        match run(["groundvib", "psd", "--threads", "0"]) {
+            Err(Failure::Input(m)) => assert!(m.contains("--threads"), "{m}"),
+            _ => panic!("--threads 0 must be an input error"),
+        }
+    }
 }
