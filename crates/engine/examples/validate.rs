@@ -9,7 +9,10 @@ use groundvib_engine::*;
 struct Lcg(u64);
 impl Lcg {
     fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         (self.0 >> 11) as f64 / (1u64 << 53) as f64
     }
     fn log_uniform(&mut self, lo: f64, hi: f64) -> f64 {
@@ -18,7 +21,10 @@ impl Lcg {
 }
 
 fn main() {
-    let sets: usize = std::env::args().nth(1).map(|s| s.parse().unwrap()).unwrap_or(40);
+    let sets: usize = std::env::args()
+        .nth(1)
+        .map(|s| s.parse().unwrap())
+        .unwrap_or(40);
     let mut rng = Lcg(12345);
     let grid = FrequencyGrid::log_spaced(0.3, 150.0, 48).unwrap();
     let tols = [1e-5, 1e-6, 1e-8];
@@ -48,27 +54,80 @@ fn main() {
         let m = Model::new(&p);
         if let Ok(c) = std::env::var("CASE") {
             let v: Vec<f64> = c.split(',').map(|x| x.parse().unwrap()).collect();
-            if s != v[0] as usize { continue; }
+            if s != v[0] as usize {
+                continue;
+            }
             println!("{:?}", p.values());
-            let f = grid.hz().iter().copied().min_by(|x, y| (x - v[1]).abs().total_cmp(&(y - v[1]).abs())).unwrap();
+            let f = grid
+                .hz()
+                .iter()
+                .copied()
+                .min_by(|x, y| (x - v[1]).abs().total_cmp(&(y - v[1]).abs()))
+                .unwrap();
             let w = std::f64::consts::TAU * f;
             let truth = m.ground_displacement_psd_tol(w, 1e-12).value;
             let r = m.ground_displacement_psd_tol(w, v[2]);
-            println!("f={f} truth {truth:e} got {:e} err {:.1e} est {:.1e} evals {}", r.value, (r.value / truth - 1.0).abs(), r.abs_error / r.value, r.evaluations);
-            let segs = m.debug_plan(w, v[2]);
+            println!(
+                "f={f} truth {truth:e} got {:e} err {:.1e} est {:.1e} evals {}",
+                r.value,
+                (r.value / truth - 1.0).abs(),
+                r.abs_error / r.value,
+                r.evaluations
+            );
+            let segs = m.ground_segments(w, v[2]);
             let fun = |x: f64| m.wavenumber_integrand(x, w);
             for sg in &segs {
-                let ex = groundvib_engine::quad::integrate_nested(&groundvib_engine::quad::Pointwise(fun), &[*sg], 1e-13, 0.0, 100000).value;
-                let q = groundvib_engine::quad::integrate_nested(&groundvib_engine::quad::Pointwise(fun), &[*sg], v[2] * truth.abs() / ex.abs().max(1e-300), 0.0, 100000);
-                println!("  {:?} [{:.3},{:.3}] share {:.2e}", sg.map, sg.t0, sg.t1, ex / truth);
+                let ex = groundvib_engine::quad::integrate_nested(
+                    &groundvib_engine::quad::Pointwise(fun),
+                    &[*sg],
+                    1e-13,
+                    0.0,
+                    100000,
+                )
+                .value;
+                let q = groundvib_engine::quad::integrate_nested(
+                    &groundvib_engine::quad::Pointwise(fun),
+                    &[*sg],
+                    v[2] * truth.abs() / ex.abs().max(1e-300),
+                    0.0,
+                    100000,
+                );
+                println!(
+                    "  {:?} [{:.3},{:.3}] share {:.2e}",
+                    sg.map,
+                    sg.t0,
+                    sg.t1,
+                    ex / truth
+                );
                 let mut line = String::new();
-                for i in 0..=60 { let t = sg.t0 + (sg.t1 - sg.t0) * i as f64 / 60.0; let (x, j) = sg.map.eval(t); line += &format!("{:.1e} ", fun(x) * j); }
+                for i in 0..=60 {
+                    let t = sg.t0 + (sg.t1 - sg.t0) * i as f64 / 60.0;
+                    let (x, j) = sg.map.eval(t);
+                    line += &format!("{:.1e} ", fun(x) * j);
+                }
                 println!("      shape: {line}");
                 for tol2 in [1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9] {
-                    let q = groundvib_engine::quad::integrate_nested(&groundvib_engine::quad::Pointwise(fun), &[*sg], tol2, 0.0, 100000);
-                    println!("      tol {tol2:e}: err {:.1e} est {:.1e} evals {}", (q.value - ex).abs() / ex, q.abs_error / ex, q.evaluations);
+                    let q = groundvib_engine::quad::integrate_nested(
+                        &groundvib_engine::quad::Pointwise(fun),
+                        &[*sg],
+                        tol2,
+                        0.0,
+                        100000,
+                    );
+                    println!(
+                        "      tol {tol2:e}: err {:.1e} est {:.1e} evals {}",
+                        (q.value - ex).abs() / ex,
+                        q.abs_error / ex,
+                        q.evaluations
+                    );
                 }
-                let k15 = groundvib_engine::quad::integrate_nested(&groundvib_engine::quad::Pointwise(fun), &[*sg], 1.0, 0.0, 15);
+                let k15 = groundvib_engine::quad::integrate_nested(
+                    &groundvib_engine::quad::Pointwise(fun),
+                    &[*sg],
+                    1.0,
+                    0.0,
+                    15,
+                );
                 println!("      K15 err {:.1e} est {:.1e};  alone at share-scaled tol: err {:.1e} est {:.1e} evals {}", (k15.value - ex).abs() / truth, k15.abs_error / truth, (q.value - ex).abs() / truth, q.abs_error / truth, q.evaluations);
             }
             return;
@@ -78,7 +137,9 @@ fn main() {
             let truth = m.ground_displacement_psd_tol(w, 1e-12).value;
             let old_tight = reference::ground_displacement_psd_reference(&m, w, 1e-11).value;
             // Subnormal or zero results carry no relative precision.
-            if !(truth > 1e-290) { continue; }
+            if !(truth > 1e-290) {
+                continue;
+            }
             let dis = (old_tight / truth - 1.0).abs();
             if dis > 1e-9 && std::env::var("V").is_ok() {
                 let r13 = m.ground_displacement_psd_tol(w, 1e-13);
@@ -93,10 +154,17 @@ fn main() {
                 let eo = (o.value / truth - 1.0).abs();
                 ev_new[i] += r.evaluations;
                 ev_old[i] += o.evaluations;
-                if en > worst_new[i] { worst_new[i] = en; worst_case[i] = format!("set {s} a={a:.1} n={n} f={f:.2}"); }
+                if en > worst_new[i] {
+                    worst_new[i] = en;
+                    worst_case[i] = format!("set {s} a={a:.1} n={n} f={f:.2}");
+                }
                 worst_old[i] = worst_old[i].max(eo);
-                if en > tol { viol_new[i] += 1; }
-                if eo > tol { viol_old[i] += 1; }
+                if en > tol {
+                    viol_new[i] += 1;
+                }
+                if eo > tol {
+                    viol_old[i] += 1;
+                }
                 if (en > tol || eo > tol) && std::env::var("V").is_ok() {
                     println!("violation tol {tol:e}: set {s} a={a:.1} n={n} f={f:.2}: new {en:.1e} (est {:.1e}, conv {}), old {eo:.1e}; truth {truth:e}, old11 vs truth {:.1e}", r.abs_error / r.value, r.converged, (old_tight / truth - 1.0).abs());
                 }

@@ -5,7 +5,9 @@
 //! is built around them (see [`Model::features`]): the Rayleigh peaks at `γ ≈ ±ω/v_R` of width
 //! `α = Dω²/(2v_R)`, the vehicle resonances at `γ = (±Ω_d − ω)/v` of width `ζΩ/v`, and the
 //! roughness point `γ = −ω/v`, where `S_z̈z̈ ∝ |β|^{4−n}`; a tiny core around it is integrated in
-//! closed form. Beyond `|γ| > ω/v_R` the integrand decays like `exp(−2a√(γ²−k²))` and the
+//! closed form, except where `4 − n` is even and the point is a mere breakpoint. Where the
+//! Rayleigh peaks are too damped to matter (high frequencies), the broadside maximum of `|G|²`
+//! at `γ = 0` takes their place. Beyond `|γ| > ω/v_R` the integrand decays like `exp(−2a√(γ²−k²))` and the
 //! domain is cut where that factor falls below `e^{-120}`.
 //!
 //! Between neighbouring features the domain is split at the midpoint and each half gets the
@@ -348,30 +350,47 @@ impl Model {
                 });
             }
         }
-        // Roughness point: its sinh width is the analytic core half-width.
+        // Roughness point. Where the integrand is singular there, its sinh width is the
+        // half-width of the core integrated in closed form; where it is analytic
+        // ([`Model::roughness_is_analytic`]) it is only a breakpoint (the zero of `β²` or the
+        // turn of `β⁰` times the vehicle gain), with half the gap to the nearest other feature
+        // as its width, so that its two segments are nearly linear.
         let s0 = -omega / v;
-        let near = f
-            .as_slice()
-            .iter()
-            .map(|g| (g.center - s0).abs() + g.width)
-            .fold(omega / v, f64::min);
+        let width = if self.roughness_is_analytic() {
+            0.5 * f
+                .as_slice()
+                .iter()
+                .map(|g| (g.center - s0).abs())
+                .fold(omega / v, f64::min)
+        } else {
+            ROUGHNESS_CORE_FRACTION
+                * f.as_slice()
+                    .iter()
+                    .map(|g| (g.center - s0).abs() + g.width)
+                    .fold(omega / v, f64::min)
+        };
         f.push(Feature {
             center: s0,
-            width: (ROUGHNESS_CORE_FRACTION * near).max(f64::MIN_POSITIVE),
+            width: width.max(f64::MIN_POSITIVE),
             kind: FeatureKind::Roughness,
         });
         f.retain(|g| g.center.abs() < big_gamma && g.width.is_finite());
         f.as_mut_slice()
             .sort_by(|x, y| x.center.total_cmp(&y.center));
-        // Merge features closer than the narrower width: keep the narrowest (the roughness
-        // point wins, since its core is handled separately).
+        // Merge features closer than the narrower width: keep the narrowest (a singular
+        // roughness point wins, since its core is handled separately; an analytic one, a mere
+        // breakpoint, loses).
+        let analytic = self.roughness_is_analytic();
         let mut merged = FeatureSet::default();
         for &g in f.as_slice() {
             if let Some(last) = merged.last_mut() {
                 if (g.center - last.center).abs() <= last.width.min(g.width) {
-                    if g.kind == FeatureKind::Roughness
-                        || (last.kind != FeatureKind::Roughness && g.width < last.width)
-                    {
+                    let take = match (g.kind, last.kind) {
+                        (FeatureKind::Roughness, _) => !analytic,
+                        (_, FeatureKind::Roughness) => analytic,
+                        _ => g.width < last.width,
+                    };
+                    if take {
                         *last = g;
                     }
                     continue;
@@ -380,6 +399,48 @@ impl Model {
             merged.push(g);
         }
         (merged, big_gamma)
+    }
+
+    /// Whether the eq. (6) integrand is analytic at the roughness point `β = γ + ω/v = 0`:
+    /// there `S_z̈z̈(β) = |H_z̈y(vβ)|² S_yy(β)` with `|H_z̈y|² ∝ (vβ)⁴` (Fig. 2: the weighted
+    /// acceleration of a quarter car goes like `ω²` times the road input) and, for the eq. (7)
+    /// road, `S_yy ∝ |β|^{-n}`; with `n = 2` or `4` the product is `β²` or `β⁰` times a
+    /// function of `β²`, a polynomial times an analytic function, so the point is neither
+    /// singular nor sharp: it needs neither the closed-form core nor the clustering of a sinh
+    /// map of tiny width, only a breakpoint (see [`Model::features`]). Track spectra keep the
+    /// core: their low-wavenumber corners give the point a scale of its own.
+    fn roughness_is_analytic(&self) -> bool {
+        self.road.track.is_none() && (self.road.n == 2.0 || self.road.n == 4.0)
+    }
+
+    /// The broadside peak of `|G|²` where the Rayleigh peaks are too damped to matter: near
+    /// `γ = 0`, `κ ≈ k* − γ²/(2k*)` (eq. 5.1 in closed form, `k* = k − iα`) gives
+    /// `|G|² ∝ e^{2a Im κ} ≈ e^{−2aα} e^{−aαγ²/|k*|²}`, a Gaussian of standard deviation
+    /// `|k*|/√(2aα)` on a domain of half-width `Γ` many times wider. With no Rayleigh feature
+    /// kept and no other feature within that width of 0, it becomes a feature (of the
+    /// Rayleigh kind) at 0 with that width, so that the peak gets the sinh maps of its own two
+    /// segments instead of one plain segment over `[−Γ, Γ]`.
+    fn with_broadside(&self, mut features: FeatureSet, omega: f64, big_gamma: f64) -> FeatureSet {
+        let all = features.as_slice();
+        if all.iter().any(|g| g.kind == FeatureKind::Rayleigh) {
+            return features;
+        }
+        let (k, alpha) = self.halfspace.wavenumber(omega);
+        let width = (k * k + alpha * alpha).sqrt() / (2.0 * self.a * alpha).sqrt();
+        if !(width.is_finite() && width > 0.0 && width < big_gamma)
+            || all.iter().any(|g| g.center.abs() <= width)
+        {
+            return features;
+        }
+        features.push(Feature {
+            center: 0.0,
+            width,
+            kind: FeatureKind::Rayleigh,
+        });
+        features
+            .as_mut_slice()
+            .sort_by(|x, y| x.center.total_cmp(&y.center));
+        features
     }
 
     /// Drop the features whose peak cannot matter at the requested tolerance: a feature is
@@ -454,8 +515,9 @@ impl Model {
     /// each half under the sinh map of its feature; the roughness core excluded.
     fn segments(&self, features: &[Feature], big_gamma: f64) -> Segments {
         let mut segs = Segments::default();
+        let core = !self.roughness_is_analytic();
         let start = |g: &Feature| {
-            if g.kind == FeatureKind::Roughness {
+            if core && g.kind == FeatureKind::Roughness {
                 g.width
             } else {
                 0.0
@@ -483,7 +545,7 @@ impl Model {
     /// Closed-form integral of the roughness core `|γ + ω/v| < ε`, where
     /// `S_z̈z̈(β) ≈ (1+μ+μ_w)² v⁴ β⁴ C |β|^{-n0}` (`C |β|^{-n0}` the roughness spectrum's
     /// low-wavenumber asymptote, `S_y0 γ0^n |β|^{-n}` for eq. 7) and the rest of the integrand
-    /// is constant.
+    /// is constant. Nothing where the point is analytic ([`Model::roughness_is_analytic`]).
     fn roughness_core(
         &self,
         features: &[Feature],
@@ -493,6 +555,9 @@ impl Model {
         let Some(core) = features.iter().find(|g| g.kind == FeatureKind::Roughness) else {
             return 0.0;
         };
+        if self.roughness_is_analytic() {
+            return 0.0;
+        }
         let v = self.traffic.v;
         let eps = core.width;
         let (c, n0) = self.road.low_wavenumber_asymptote();
@@ -534,12 +599,27 @@ impl Model {
         let eq6 = Eq6Closed::new(self, omega, s_mm);
         let probe = |x: &[f64], y: &mut [f64]| eq6.eval(x, y);
         let (features, probes) = self.significant(features, omega, &probe, rel_tol);
+        let features = self.with_broadside(features, omega, big_gamma);
         let segs = self.segments(features.as_slice(), big_gamma);
         let mut out = integrate_nested(&eq6, segs.as_slice(), rel_tol, 0.0, GROUND_MAX_EVALS);
         out.evaluations += probes;
         let g = ClosedSq::new(&self.halfspace, self.a, omega);
         out.value += self.roughness_core(features.as_slice(), s_mm, |x| g.eval(x));
         out
+    }
+
+    /// The segments on which [`Model::ground_displacement_psd_tol`] integrates eq. (6) at `ω`
+    /// and `rel_tol` (after the significance probes; the roughness core excluded): for
+    /// accuracy studies of the quadrature plan (`examples/validate.rs`).
+    pub fn ground_segments(&self, omega: f64, rel_tol: f64) -> Vec<Segment> {
+        let (features, big_gamma) = self.feature_set(omega);
+        let eq6 = Eq6Closed::new(self, omega, self.mass_psd(omega / self.traffic.v));
+        let probe = |x: &[f64], y: &mut [f64]| eq6.eval(x, y);
+        let (features, _) = self.significant(features, omega, &probe, rel_tol);
+        let features = self.with_broadside(features, omega, big_gamma);
+        self.segments(features.as_slice(), big_gamma)
+            .as_slice()
+            .to_vec()
     }
 
     /// As [`Model::ground_displacement_psd`] with the literal eq. (13) transformed numerically
