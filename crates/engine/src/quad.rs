@@ -91,7 +91,8 @@ impl Map {
             },
             Map::Sinh { width, .. } => Segment {
                 map: self,
-                t0: asinh(d0 / width),
+                // Most segments start at their feature's centre: asinh 0 = 0 without a call.
+                t0: if d0 == 0.0 { 0.0 } else { asinh(d0 / width) },
                 t1: asinh(d1 / width),
             },
         }

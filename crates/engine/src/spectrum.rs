@@ -438,8 +438,8 @@ impl Model {
         self.curve_on(grid, quantity, convention, method, 1)
     }
 
-    /// [`Model::curve`] with the frequencies split into contiguous blocks over `threads`
-    /// threads (`std::thread::scope`); the result is bit-identical to [`Model::curve`], since
+    /// [`Model::curve`] with the frequencies split into contiguous chunks dealt round-robin
+    /// over `threads` threads (`std::thread::scope`); the result is bit-identical to [`Model::curve`], since
     /// every frequency is computed by the same code whichever thread runs it. Grids shorter
     /// than [`PARALLEL_MIN_POINTS`], `threads <= 1`, and wasm32 (no threads) run on the
     /// calling thread.
@@ -758,9 +758,15 @@ pub fn rms_vs_distance(
 /// threads costs more than they save (a frequency takes a few microseconds).
 pub const PARALLEL_MIN_POINTS: usize = 64;
 
-/// `work` over `0..n` in contiguous blocks, one per thread (at most `threads`, each at least
-/// [`PARALLEL_MIN_POINTS`] / 2 long), the blocks' results concatenated in order; on the calling
-/// thread when one block would do. A panic in a block (an engine bug: the model is
+/// Contiguous chunks of the grid dealt to each thread of [`Model::curve_parallel`].
+const CHUNKS_PER_THREAD: usize = 8;
+
+/// `work` over `0..n` on at most `threads` threads (each with at least
+/// [`PARALLEL_MIN_POINTS`] / 2 points), the results concatenated in order; on the calling
+/// thread when one thread would do. The grid is cut into [`CHUNKS_PER_THREAD`] contiguous
+/// chunks per thread, dealt round-robin: the cost of a frequency varies along the axis (the
+/// low frequencies have the most features), so that every thread gets a share of each part
+/// instead of one thread the costly end. A panic in a chunk (an engine bug: the model is
 /// infallible) is passed on to the caller.
 #[cfg(not(target_arch = "wasm32"))]
 fn in_blocks<T: Send>(
@@ -768,22 +774,41 @@ fn in_blocks<T: Send>(
     threads: usize,
     work: impl Fn(core::ops::Range<usize>) -> Vec<T> + Sync,
 ) -> Vec<T> {
-    let blocks = threads.min(n / (PARALLEL_MIN_POINTS / 2)).max(1);
-    if blocks == 1 || n < PARALLEL_MIN_POINTS {
+    let workers = threads.min(n / (PARALLEL_MIN_POINTS / 2)).max(1);
+    if workers == 1 || n < PARALLEL_MIN_POINTS {
         return work(0..n);
     }
-    let size = n.div_ceil(blocks);
+    let size = n.div_ceil(workers * CHUNKS_PER_THREAD).max(1);
+    let chunks: Vec<core::ops::Range<usize>> = (0..n)
+        .step_by(size)
+        .map(|lo| lo..(lo + size).min(n))
+        .collect();
     std::thread::scope(|scope| {
-        let work = &work;
-        let handles: Vec<_> = (0..n)
-            .step_by(size)
-            .map(|lo| scope.spawn(move || work(lo..(lo + size).min(n))))
+        let (work, chunks) = (&work, &chunks);
+        let handles: Vec<_> = (0..workers)
+            .map(|t| {
+                scope.spawn(move || {
+                    chunks
+                        .iter()
+                        .skip(t)
+                        .step_by(workers)
+                        .map(|r| work(r.clone()))
+                        .collect::<Vec<_>>()
+                })
+            })
             .collect();
-        let mut out = Vec::with_capacity(n);
+        let mut per_thread = Vec::with_capacity(workers);
         for h in handles {
             match h.join() {
-                Ok(block) => out.extend(block),
+                Ok(done) => per_thread.push(done.into_iter()),
                 Err(panic) => std::panic::resume_unwind(panic),
+            }
+        }
+        // Chunk c ran on thread c mod workers, as that thread's (c / workers)-th.
+        let mut out = Vec::with_capacity(n);
+        for c in 0..chunks.len() {
+            if let Some(block) = per_thread[c % workers].next() {
+                out.extend(block);
             }
         }
         out

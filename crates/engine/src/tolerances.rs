@@ -14,6 +14,11 @@ pub const GROUND_MAX_EVALS: usize = 20_000;
 /// Half-width of the analytically integrated core around the roughness point `gamma = -omega/v`,
 /// as a fraction of the narrowest nearby feature.
 pub const ROUGHNESS_CORE_FRACTION: f64 = 1e-7;
+/// Sinh width of the broadside feature of eq. (6) at `γ = 0` (`Model::with_broadside`), in
+/// standard deviations of its Gaussian: the map is nearly linear over the core, where the
+/// Gaussian falls to `e^{-12.5}`, and logarithmic over the tail (5 gave the fewest evaluations
+/// of 0.5 to 10 on the default curve at the default tolerance, with no loss of accuracy).
+pub const BROADSIDE_WIDTH_SIGMAS: f64 = 5.0;
 /// The wavenumber integral is truncated where `exp(-2 a sqrt(gamma^2 - k^2))` is below
 /// `exp(-TAIL_EXPONENT)`.
 pub const TAIL_EXPONENT: f64 = 120.0;

@@ -29,7 +29,8 @@ use crate::model::vehicle::{Vehicle, VehicleModes};
 use crate::params::Params;
 use crate::quad::{integrate, integrate_nested, Integral, Integrand, Map, Pointwise, Segment};
 use crate::tolerances::{
-    FEATURE_KEEP_FRACTION, GROUND_MAX_EVALS, GROUND_REL_TOL, ROUGHNESS_CORE_FRACTION, TAIL_EXPONENT,
+    BROADSIDE_WIDTH_SIGMAS, FEATURE_KEEP_FRACTION, GROUND_MAX_EVALS, GROUND_REL_TOL,
+    ROUGHNESS_CORE_FRACTION, TAIL_EXPONENT,
 };
 
 const TAU: f64 = core::f64::consts::TAU;
@@ -416,17 +417,19 @@ impl Model {
     /// The broadside peak of `|G|²` where the Rayleigh peaks are too damped to matter: near
     /// `γ = 0`, `κ ≈ k* − γ²/(2k*)` (eq. 5.1 in closed form, `k* = k − iα`) gives
     /// `|G|² ∝ e^{2a Im κ} ≈ e^{−2aα} e^{−aαγ²/|k*|²}`, a Gaussian of standard deviation
-    /// `|k*|/√(2aα)` on a domain of half-width `Γ` many times wider. With no Rayleigh feature
-    /// kept and no other feature within that width of 0, it becomes a feature (of the
-    /// Rayleigh kind) at 0 with that width, so that the peak gets the sinh maps of its own two
-    /// segments instead of one plain segment over `[−Γ, Γ]`.
+    /// `σ = |k*|/√(2aα)` on a domain of half-width `Γ` many times wider. With no Rayleigh
+    /// feature kept and no other feature within its width of 0, it becomes a feature (of the
+    /// Rayleigh kind) at 0 of width [`BROADSIDE_WIDTH_SIGMAS`] `σ`, so that the peak gets two
+    /// segments whose sinh maps are nearly linear over its core and compress the negligible
+    /// tail, instead of one plain segment over `[−Γ, Γ]`.
     fn with_broadside(&self, mut features: FeatureSet, omega: f64, big_gamma: f64) -> FeatureSet {
         let all = features.as_slice();
         if all.iter().any(|g| g.kind == FeatureKind::Rayleigh) {
             return features;
         }
         let (k, alpha) = self.halfspace.wavenumber(omega);
-        let width = (k * k + alpha * alpha).sqrt() / (2.0 * self.a * alpha).sqrt();
+        let width =
+            BROADSIDE_WIDTH_SIGMAS * (k * k + alpha * alpha).sqrt() / (2.0 * self.a * alpha).sqrt();
         if !(width.is_finite() && width > 0.0 && width < big_gamma)
             || all.iter().any(|g| g.center.abs() <= width)
         {
