@@ -137,7 +137,7 @@ fn main() {
             let truth = m.ground_displacement_psd_tol(w, 1e-12).value;
             let old_tight = reference::ground_displacement_psd_reference(&m, w, 1e-11).value;
             // Subnormal or zero results carry no relative precision.
-            if !(truth > 1e-290) {
+            if truth.is_nan() || truth <= 1e-290 {
                 continue;
             }
             let dis = (old_tight / truth - 1.0).abs();
