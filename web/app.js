@@ -21,6 +21,7 @@ import { setupMeasured } from "./measured.js";
 import { setupDecide } from "./decide.js";
 import { setupTraffic } from "./traffic.js";
 import { setupSummary } from "./summary.js";
+import { setupUncertain } from "./uncertain.js";
 
 /** Source of the changes read from a link. */
 const LINK = "link";
@@ -134,6 +135,8 @@ function start(wasm) {
   const decide = setupDecide(wasm, { explorer, model, redraw, words, axles: traffic.axles });
   backend.addLayer(decide.draw);
   setupSummary({ explorer, model, canvas, duration: decide.duration, words });
+  const uncertain = setupUncertain(wasm, { model, words, specs });
+  backend.addLayer(uncertain.draw);
   if (embed) {
     document.body.classList.add("embed");
     for (const el of document.querySelectorAll("header, footer, main > section, .workbench > section:not(.plot):not(.controls)")) el.hidden = true;

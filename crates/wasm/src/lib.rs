@@ -27,6 +27,7 @@ mod plot;
 mod receivers;
 mod small;
 mod teach;
+mod uncertain;
 mod whatif;
 
 use groundvib_engine::format::sig4;
@@ -50,6 +51,7 @@ pub use decide::solve_criterion;
 pub use limits::{limits, DPR_MAX, DPR_MIN, PICK_DEFAULT_HZ, PICK_MAX_HZ};
 pub use measured::{measured_defaults, Measured, MeasuredReader};
 pub use teach::{criteria, road_classes};
+pub use uncertain::{sensitivities, simulate_batch, uncertainty_band};
 pub use whatif::{MAX_PINS, MAX_RECORD_SAMPLES};
 
 /// Install the panic hook (a panic would still be a bug: no input is meant to reach one).

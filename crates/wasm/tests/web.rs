@@ -823,3 +823,114 @@ fn solve_criterion_answers_and_names_bad_requests() {
     let e = solve_criterion(obj(&[]), JsValue::NULL, JsValue::from(3)).unwrap_err();
     assert_eq!(error_key(&e).as_deref(), Some("request"));
 }
+
+/// A band request with one range `vary`.
+fn band_request(vary: JsValue, samples: f64) -> JsValue {
+    obj(&[
+        ("vary", js_sys::Array::of1(&vary).into()),
+        ("samples", samples.into()),
+        ("seed", 3.0.into()),
+        ("quantity", "velocity".into()),
+        (
+            "band",
+            js_sys::Array::of2(&0.5.into(), &100.0.into()).into(),
+        ),
+        ("points", 12.0.into()),
+    ])
+}
+
+#[wasm_bindgen_test]
+fn uncertainty_binding_answers_and_names_bad_ranges() {
+    use groundvib_wasm::{sensitivities, simulate_batch, uncertainty_band};
+    // the elasticities: S_y0's is 0.5
+    let req = obj(&[
+        ("quantity", "velocity".into()),
+        (
+            "band",
+            js_sys::Array::of2(&0.5.into(), &100.0.into()).into(),
+        ),
+    ]);
+    let r = sensitivities(obj(&[]), JsValue::NULL, req).unwrap();
+    let list: js_sys::Array = get(&r, "elasticities").into();
+    let s_y0 = list
+        .iter()
+        .find(|e| get(e, "key").as_string().as_deref() == Some("s_y0"))
+        .unwrap();
+    assert!((get(&s_y0, "value").as_f64().unwrap() - 0.5).abs() < 1e-9);
+    // LO = HI: the band is the curve
+    let fixed = obj(&[
+        ("key", "damping".into()),
+        ("lo", 0.05.into()),
+        ("hi", 0.05.into()),
+    ]);
+    let b = uncertainty_band(obj(&[]), JsValue::NULL, band_request(fixed, 4.0)).unwrap();
+    let p50: js_sys::Array = get(&b, "p50").into();
+    let curve: js_sys::Array = get(&b, "curve").into();
+    for (x, c) in p50.iter().zip(curve.iter()) {
+        assert!((x.as_f64().unwrap() / c.as_f64().unwrap() - 1.0).abs() < 1e-12);
+    }
+    // bad ranges name the key, never panic
+    for (vary, key) in [
+        (
+            obj(&[
+                ("key", "nope".into()),
+                ("lo", 1.0.into()),
+                ("hi", 2.0.into()),
+            ]),
+            "vary.nope",
+        ),
+        (
+            obj(&[
+                ("key", "v".into()),
+                ("lo", 30.0.into()),
+                ("hi", 20.0.into()),
+            ]),
+            "vary.v",
+        ),
+        (
+            obj(&[
+                ("key", "damping".into()),
+                ("lo", (-1.0).into()),
+                ("hi", 0.1.into()),
+            ]),
+            "vary.damping",
+        ),
+        (
+            obj(&[
+                ("key", "v".into()),
+                ("lo", f64::NAN.into()),
+                ("hi", 20.0.into()),
+            ]),
+            "vary.v",
+        ),
+    ] {
+        let e = uncertainty_band(obj(&[]), JsValue::NULL, band_request(vary, 4.0)).unwrap_err();
+        assert_eq!(error_key(&e).as_deref(), Some(key), "{}", message(&e));
+    }
+    let ok = obj(&[
+        ("key", "v".into()),
+        ("lo", 20.0.into()),
+        ("hi", 30.0.into()),
+    ]);
+    let e = uncertainty_band(obj(&[]), JsValue::NULL, band_request(ok, 1.0)).unwrap_err();
+    assert_eq!(error_key(&e).as_deref(), Some("samples"));
+    let e = uncertainty_band(obj(&[]), JsValue::NULL, JsValue::from(3)).unwrap_err();
+    assert_eq!(error_key(&e).as_deref(), Some("request"));
+    // the simulation: a batch, and its bad inputs
+    let sim = |pairs: &[(&str, JsValue)]| {
+        let mut all = vec![("first", JsValue::from(0.0)), ("count", JsValue::from(1.0))];
+        all.extend(pairs.iter().cloned());
+        obj(&all)
+    };
+    let r = simulate_batch(obj(&[]), JsValue::NULL, sim(&[("length_m", 256.0.into())])).unwrap();
+    assert_eq!(get(&r, "count").as_f64(), Some(1.0));
+    for (pairs, key) in [
+        (vec![("length_m", JsValue::from(1.0))], "length_m"),
+        (vec![("count", JsValue::from(0.0))], "realisations"),
+    ] {
+        let e = simulate_batch(obj(&[]), JsValue::NULL, sim(&pairs)).unwrap_err();
+        assert_eq!(error_key(&e).as_deref(), Some(key), "{}", message(&e));
+    }
+    let e = simulate_batch(obj(&[]), obj(&[]), sim(&[])).unwrap_err();
+    assert_eq!(error_key(&e).as_deref(), Some("railway"));
+}

@@ -1,0 +1,393 @@
+// groundvib explorer: uncertainty made visible (issue 15). DOM wiring only; the physics is
+// the engine's, computed in a dedicated module worker (web/uncertain-worker.js):
+//   * "Sensitivities": the elasticity d ln(band RMS)/d ln p of every parameter at the drawn
+//     state for the plotted band and quantity (as `groundvib sensitivity`), a sorted table
+//     with a bar per row (a tornado chart that a screen reader reads as a table);
+//   * "Ranges": parameters given as ranges (uniform or log-uniform), N Latin-hypercube
+//     samples and a seed; the p10–p90 band, the p50 dashed and the curve drawn in the panel's
+//     own plot (as `groundvib psd --vary … --samples N --seed S`);
+// Both are computed once the sliders pause, only while the panel is open; a request that a
+// newer one overtakes is dropped (a busy worker is ended and started again).
+// The simulation of the traffic process itself lives in web/simulate.js.
+import { fmt } from "./format.js";
+import { numberBox } from "./commit.js";
+
+/** The pause after the last change before the panel is computed again, ms. */
+const PAUSE_MS = 250;
+/** Frequencies of the band's plot. */
+const BAND_POINTS = 120;
+
+/** Size a canvas to its CSS box at device resolution; false when it has no box. */
+export function fit(canvas) {
+  const r = canvas.getBoundingClientRect();
+  const dpr = window.devicePixelRatio || 1;
+  if (r.width < 2 || r.height < 2) return false;
+  const w = Math.round(r.width * dpr);
+  const h = Math.round(r.height * dpr);
+  if (canvas.width !== w || canvas.height !== h) {
+    canvas.width = w;
+    canvas.height = h;
+  }
+  return true;
+}
+
+/**
+ * A worker that answers one request at a time: `ask(message, onAnswer)` drops the answer of
+ * any earlier request and ends the worker if it is still busy with one.
+ */
+export function latestWorker(onError) {
+  let worker = null;
+  let busy = false;
+  let asked = 0;
+  let handler = null;
+  function start() {
+    worker = new Worker(new URL("./uncertain-worker.js", import.meta.url), { type: "module" });
+    worker.addEventListener("message", (e) => {
+      if (e.data.id !== asked) return;
+      if (e.data.done || e.data.error || e.data.result) busy = false;
+      if (handler) handler(e.data);
+    });
+    worker.addEventListener("error", (e) => {
+      busy = false;
+      onError(e.message || "worker error");
+    });
+  }
+  return {
+    ask(message, onAnswer) {
+      if (worker && busy) this.stop();
+      if (!worker) start();
+      asked += 1;
+      handler = onAnswer;
+      busy = true;
+      worker.postMessage({ ...message, id: asked });
+      return asked;
+    },
+    /** End the work in progress (the worker is started again for the next request). */
+    stop() {
+      if (worker) worker.terminate();
+      worker = null;
+      busy = false;
+      asked += 1;
+    },
+  };
+}
+
+/** The state as drawn and its plotted band, or null before the first curve. */
+function drawn(model) {
+  const shown = model.shown;
+  if (!shown || !shown.summary) return null;
+  const s = shown.state;
+  return {
+    state: s,
+    params: { ...s.params },
+    railway: s.mode === "rail" ? { ...s.railway } : null,
+    band: [shown.summary.band_hz[0], shown.summary.band_hz[1]],
+  };
+}
+
+/**
+ * Wire the uncertainty panel. `ctx`: {model, words, specs, vary (the initial ranges, from
+ * the link: {rows: [{key, lo, hi, log}], samples, seed} or null), onVary(vary) (the ranges
+ * changed: the link and the export follow)}. Returns {draw(), vary()}: draw() is a layer of
+ * the main redraw; vary() the ranges in use.
+ */
+export function setupUncertain(wasm, ctx) {
+  const { model, words, specs } = ctx;
+  const $ = (id) => document.getElementById(id);
+  const panel = $("uncertain");
+  const specOf = new Map(specs.map((s) => [s.key, s]));
+  const label = (k) => words.label(k);
+  let timer = 0;
+
+  // ---- sensitivities -----------------------------------------------------------------------
+  const sensStatus = $("sens-status");
+  const sensBody = document.querySelector("#sens-table tbody");
+  const sensCaption = document.querySelector("#sens-table caption");
+  const sensWorker = latestWorker((m) => (sensStatus.textContent = `The sensitivities did not start: ${m}`));
+
+  function computeSensitivities(d) {
+    const request = { quantity: d.state.quantity, band: d.band };
+    sensStatus.textContent = "Computing the sensitivities…";
+    sensWorker.ask({ kind: "sensitivities", params: d.params, railway: d.railway, request }, (msg) => {
+      if (msg.error) {
+        sensStatus.textContent = `Not computed: ${words.plain(msg.error)}`;
+        return;
+      }
+      showSensitivities(msg.result);
+    });
+  }
+
+  function showSensitivities(r) {
+    const list = r.elasticities;
+    const top = Math.max(1e-12, ...list.map((e) => (e.value == null ? 0 : Math.abs(e.value))));
+    sensCaption.textContent = `Elasticity d ln(RMS)/d ln p of the ${r.quantity} RMS over ${fmt(r.band_hz[0])}–${fmt(r.band_hz[1])} Hz, largest first`;
+    const rows = list.map((e) => {
+      const tr = document.createElement("tr");
+      tr.dataset.key = e.key;
+      const th = document.createElement("th");
+      th.scope = "row";
+      th.textContent = label(e.key);
+      const v = document.createElement("td");
+      v.className = "num";
+      v.dataset.value = e.value == null ? "" : String(e.value);
+      v.textContent = e.value == null ? "– (the parameter is 0)" : fmt(e.value);
+      const bar = document.createElement("td");
+      bar.className = "tornado";
+      bar.setAttribute("aria-hidden", "true");
+      if (e.value != null && e.value !== 0) {
+        const span = document.createElement("span");
+        const w = (50 * Math.abs(e.value)) / top;
+        span.style.width = `${w}%`;
+        span.style.marginLeft = e.value < 0 ? `${50 - w}%` : "50%";
+        span.className = e.value < 0 ? "neg" : "pos";
+        bar.appendChild(span);
+      }
+      tr.append(th, v, bar);
+      return tr;
+    });
+    sensBody.replaceChildren(...rows);
+    sensStatus.textContent = `Sensitivities of ${list.length} parameters ready.`;
+    sensStatus.dataset.quantity = r.quantity;
+  }
+
+  // ---- ranges and the percentile band ------------------------------------------------------
+  const rowsBox = $("vary-rows");
+  const addButton = $("vary-add");
+  const bandStatus = $("band-status");
+  const bandError = $("band-error");
+  const canvas = $("band-plot");
+  const start = ctx.vary || { rows: [], samples: 64, seed: 1 };
+  let rows = start.rows.map((r) => ({ ...r }));
+  let samples = start.samples;
+  let seed = start.seed;
+  let lastBand = null;
+  const bandWorker = latestWorker((m) => (bandStatus.textContent = `The band did not start: ${m}`));
+
+  const vary = () => ({ rows: rows.map((r) => ({ ...r })), samples, seed });
+  const changed = () => {
+    if (ctx.onVary) ctx.onVary(vary());
+    schedule();
+  };
+
+  function numberField(labelText, value, rule, apply, unit) {
+    const wrap = document.createElement("span");
+    wrap.className = "vary-field";
+    const id = `vary-${Math.random().toString(36).slice(2, 9)}`;
+    const l = document.createElement("label");
+    l.htmlFor = id;
+    l.textContent = labelText;
+    const input = document.createElement("input");
+    input.type = "text";
+    input.id = id;
+    input.inputMode = "decimal";
+    input.autocomplete = "off";
+    input.size = 8;
+    input.value = String(value);
+    const error = document.createElement("span");
+    error.className = "error";
+    error.setAttribute("role", "alert");
+    error.hidden = true;
+    error.id = `${id}-error`;
+    input.setAttribute("aria-describedby", error.id);
+    let current = value;
+    numberBox(input, {
+      error,
+      rule,
+      unit,
+      current: () => current,
+      apply: (x) => {
+        current = x;
+        apply(x);
+      },
+      describe: words.plain,
+    });
+    wrap.append(l, input, error);
+    return wrap;
+  }
+
+  function renderRows() {
+    const items = rows.map((r, i) => {
+      const div = document.createElement("div");
+      div.className = "synth-row vary-row";
+      div.dataset.index = String(i);
+      const selId = `vary-key-${i}`;
+      const l = document.createElement("label");
+      l.htmlFor = selId;
+      l.textContent = "Parameter";
+      const sel = document.createElement("select");
+      sel.id = selId;
+      sel.className = "vary-key";
+      for (const s of specs) {
+        const o = document.createElement("option");
+        o.value = s.key;
+        o.textContent = label(s.key);
+        sel.appendChild(o);
+      }
+      sel.value = r.key;
+      sel.addEventListener("change", () => {
+        r.key = sel.value;
+        changed();
+      });
+      const finite = { test: (x) => Number.isFinite(x), text: "The end must be a number" };
+      const u = () => words.unit(r.key);
+      const lo = numberField("from", r.lo, finite, (x) => {
+        r.lo = x;
+        changed();
+      }, u());
+      lo.querySelector("input").classList.add("vary-lo");
+      const hi = numberField("to", r.hi, finite, (x) => {
+        r.hi = x;
+        changed();
+      }, u());
+      hi.querySelector("input").classList.add("vary-hi");
+      const logId = `vary-log-${i}`;
+      const logBox = document.createElement("input");
+      logBox.type = "checkbox";
+      logBox.id = logId;
+      logBox.className = "vary-log";
+      logBox.checked = !!r.log;
+      logBox.addEventListener("change", () => {
+        r.log = logBox.checked;
+        changed();
+      });
+      const logLabel = document.createElement("label");
+      logLabel.htmlFor = logId;
+      logLabel.textContent = "log-uniform";
+      const remove = document.createElement("button");
+      remove.type = "button";
+      remove.className = "vary-remove";
+      remove.textContent = "Remove";
+      remove.setAttribute("aria-label", `Remove the range of ${label(r.key)}`);
+      remove.addEventListener("click", () => {
+        rows.splice(i, 1);
+        renderRows();
+        changed();
+        addButton.focus();
+      });
+      div.append(l, sel, lo, hi, logBox, logLabel, remove);
+      return div;
+    });
+    rowsBox.replaceChildren(...items);
+  }
+
+  addButton.addEventListener("click", () => {
+    const used = new Set(rows.map((r) => r.key));
+    const key = ["damping", "v_r", "s_y0", "m1", "v", "a"].find((k) => specOf.has(k) && !used.has(k)) || specs[0].key;
+    const x = model.get().params[key];
+    rows.push({ key, lo: Number((x * 0.8).toPrecision(4)), hi: Number((x * 1.25).toPrecision(4)), log: false });
+    renderRows();
+    changed();
+    const sel = rowsBox.querySelector(".vary-row:last-child select");
+    if (sel) sel.focus();
+  });
+
+  const whole = (min, max) => ({ test: (x) => Number.isInteger(x) && x >= min && x <= max, text: `A whole number from ${min} to ${max}` });
+  const samplesInput = $("vary-samples");
+  const seedInput = $("vary-seed");
+  samplesInput.value = String(samples);
+  seedInput.value = String(seed);
+  numberBox(samplesInput, {
+    error: $("vary-samples-error"),
+    rule: { ...whole(2, 2000), text: "The samples N must be a whole number from 2 to 2000" },
+    current: () => samples,
+    apply: (x) => {
+      samples = x;
+      changed();
+    },
+    describe: words.plain,
+  });
+  numberBox(seedInput, {
+    error: $("vary-seed-error"),
+    rule: { ...whole(0, Number.MAX_SAFE_INTEGER), text: "The seed must be a whole number from 0" },
+    current: () => seed,
+    apply: (x) => {
+      seed = x;
+      changed();
+    },
+    describe: words.plain,
+  });
+
+  function computeBand(d) {
+    bandError.hidden = true;
+    bandError.textContent = "";
+    if (rows.length === 0) {
+      bandStatus.textContent = "Add a parameter's range for a percentile band.";
+      lastBand = null;
+      return;
+    }
+    const request = {
+      vary: rows.map((r) => ({ key: r.key, lo: r.lo, hi: r.hi, log: !!r.log })),
+      samples,
+      seed,
+      quantity: d.state.quantity,
+      spectrum: d.state.spectrum,
+      band: d.band,
+      points: BAND_POINTS,
+    };
+    bandStatus.textContent = `Computing the band over ${samples} samples…`;
+    bandStatus.dataset.state = "busy";
+    bandWorker.ask({ kind: "band", params: d.params, railway: d.railway, request }, (msg) => {
+      if (msg.error) {
+        bandStatus.textContent = "Not computed.";
+        bandStatus.dataset.state = "error";
+        bandError.textContent = refusal(msg.error);
+        bandError.hidden = false;
+        lastBand = null;
+        return;
+      }
+      lastBand = msg.result;
+      drawBand();
+      bandStatus.textContent = `Band of ${samples} samples ready (seed ${seed}).`;
+      bandStatus.dataset.state = "done";
+    });
+  }
+
+  /** An engine refusal of a range, in plain words with the parameter's label. */
+  function refusal(e) {
+    const m = /^vary\.(\w+)$/.exec(e.key || "");
+    const message = String(e.message || "").replace(/^vary\.\w+:\s*/, "");
+    const text = words.plain({ message, key: m ? m[1] : e.key });
+    return m ? `${label(m[1])}: ${text}` : text;
+  }
+
+  function drawBand() {
+    if (!lastBand || !fit(canvas)) return;
+    try {
+      const aria = wasm.draw_uncertainty_band(canvas, lastBand, window.devicePixelRatio || 1);
+      canvas.setAttribute("aria-label", aria);
+    } catch (e) {
+      bandStatus.textContent = `Not drawn: ${words.plain(e)}`;
+    }
+  }
+
+  // ---- scheduling --------------------------------------------------------------------------
+  function compute() {
+    timer = 0;
+    if (!panel.open) return;
+    const d = drawn(model);
+    if (!d) return;
+    computeSensitivities(d);
+    computeBand(d);
+  }
+  function schedule() {
+    clearTimeout(timer);
+    timer = setTimeout(compute, PAUSE_MS);
+  }
+  panel.addEventListener("toggle", () => {
+    if (panel.open) schedule();
+  });
+  renderRows();
+
+  const api = {
+    /** The main redraw drew a new curve: compute the open panel again once things pause. */
+    draw() {
+      if (panel.open) schedule();
+    },
+    /** The ranges in use: {rows: [{key, lo, hi, log}], samples, seed}. */
+    vary,
+    /** The last band (the worker's answer) or null. */
+    band: () => lastBand,
+  };
+  window.groundvibUncertain = api; // a handle for the console and the end-to-end tests
+  return api;
+}
