@@ -22,6 +22,7 @@ import { setupDecide } from "./decide.js";
 import { setupTraffic } from "./traffic.js";
 import { setupSummary } from "./summary.js";
 import { setupUncertain } from "./uncertain.js";
+import { setupSimulate } from "./simulate.js";
 
 /** Source of the changes read from a link. */
 const LINK = "link";
@@ -137,6 +138,7 @@ function start(wasm) {
   setupSummary({ explorer, model, canvas, duration: decide.duration, words });
   const uncertain = setupUncertain(wasm, { model, words, specs });
   backend.addLayer(uncertain.draw);
+  setupSimulate(wasm, { model, words });
   if (embed) {
     document.body.classList.add("embed");
     for (const el of document.querySelectorAll("header, footer, main > section, .workbench > section:not(.plot):not(.controls)")) el.hidden = true;

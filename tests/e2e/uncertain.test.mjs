@@ -1,6 +1,7 @@
 // End-to-end test of the uncertainty panel of the built page (dist/, issue 15): the
 // sensitivities against `groundvib sensitivity`, the percentile band against `groundvib psd
-// --vary`, a range with LO = HI, and a refused range named in plain words.
+// --vary`, a range with LO = HI, a refused range named in plain words, and the simulated
+// traffic (the share inside the χ² band after 16 realisations; Cancel stops it).
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { stat } from "node:fs/promises";
@@ -115,4 +116,22 @@ test("ranges: the band's p50 equals groundvib psd --vary; LO = HI gives the curv
   assert.match(await page.textContent("#band-error"), /damping = -1 is outside its allowed range/i);
   await commit(page, ".vary-row .vary-lo", "0.03");
   await page.click(".vary-row .vary-remove");
+});
+
+test("simulate traffic: after 16 realisations at least 90 % inside the χ² band; Cancel stops it", async () => {
+  await page.click("#sim-run");
+  await page.waitForFunction(() => document.getElementById("sim-share").dataset.realisations === "16", null, { timeout: 120000 });
+  const share = Number(await page.getAttribute("#sim-share", "data-share"));
+  assert.ok(share >= 0.9, `share inside the χ² band after 16 realisations: ${share}`);
+  assert.match(await page.textContent("#sim-share"), /After 16 realisations: [\d.]+ % of the \d+ resolved frequencies are inside the 95 % χ² band/);
+  for (const id of ["sim-road", "sim-record", "sim-spectrum"]) assert.ok((await distinctColours(page, id)) > 3, `${id} drawn`);
+  assert.match(await page.getAttribute("#sim-spectrum", "aria-label"), /averaged periodogram of 16 realisations/);
+  await page.click("#sim-cancel");
+  const n = Number(await page.getAttribute("#sim-status", "data-cancelled"));
+  assert.ok(n >= 16 && n < 64, `cancelled after ${n}`);
+  await page.waitForTimeout(1500);
+  assert.equal(await page.getAttribute("#sim-status", "data-done"), String(n), "nothing more arrives after Cancel");
+  assert.match(await page.textContent("#sim-status"), /Cancelled after \d+ realisations/);
+  assert.equal(await page.isDisabled("#sim-run"), false);
+  assert.deepEqual(session.consoleErrors, []);
 });
