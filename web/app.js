@@ -64,6 +64,7 @@ function start(wasm) {
       pick: limits.picked_hz.default,
       receivers: [],
       axles: limits.axles_default,
+      vary: null,
     },
     initial: {
       params: restored.params,
@@ -74,6 +75,7 @@ function start(wasm) {
       railway: restored.railway,
       pick: restored.pick,
       axles: restored.axles,
+      vary: restored.vary,
     },
     validate: bindingChecks(wasm),
   });
@@ -136,7 +138,7 @@ function start(wasm) {
   const decide = setupDecide(wasm, { explorer, model, redraw, words, axles: traffic.axles });
   backend.addLayer(decide.draw);
   setupSummary({ explorer, model, canvas, duration: decide.duration, words });
-  const uncertain = setupUncertain(wasm, { model, words, specs });
+  const uncertain = setupUncertain(wasm, { model, words, specs, vary: model.get().vary });
   backend.addLayer(uncertain.draw);
   setupSimulate(wasm, { model, words });
   if (embed) {
@@ -158,6 +160,7 @@ function start(wasm) {
         railway: { ...RAIL_DEFAULTS, ...read.railway },
         pick: read.pick === undefined ? limits.picked_hz.default : read.pick,
         axles: read.axles === undefined ? limits.axles_default : read.axles,
+        vary: read.vary || null,
         pins: [],
       },
       { source: LINK },

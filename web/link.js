@@ -27,6 +27,7 @@ export function setupLink({ model, keys, defaults, railDefaults, limits, onPaste
         scale: s.db ? "db" : "linear",
         pick: s.pick,
         axles: s.axles,
+        vary: s.vary,
         pins: s.pins.map((p) => p.params),
         pinRails: s.pins.map((p) => p.railway),
         mode: shown.state.mode,
@@ -43,7 +44,7 @@ export function setupLink({ model, keys, defaults, railDefaults, limits, onPaste
     history.replaceState(history.state, "", `${location.pathname}${location.search}${want}`);
   }
   model.onChange(({ changed }) => {
-    if (changed.has("shown") || changed.has("pick") || changed.has("axles")) write();
+    if (changed.has("shown") || changed.has("pick") || changed.has("axles") || changed.has("vary")) write();
   });
   window.addEventListener("hashchange", () => {
     if (location.hash === written) return;

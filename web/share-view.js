@@ -102,6 +102,7 @@ export function setupShare({ wasm, model, explorer, canvas, link, specs, words, 
       pins: s.pins.map((p) => ({ params: { ...p.params }, railway: p.railway ? { ...p.railway } : null })),
       receivers: [...s.receivers],
       traffic: trafficView(state.params, s.axles),
+      vary: s.vary && s.vary.rows.length ? s.vary : undefined,
     };
   }
 

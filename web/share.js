@@ -84,7 +84,9 @@ export function paramsJson(params, specs, view = null) {
 }
 
 /** The fields of a file's "view", in the order they are written. */
-export const VIEW_FIELDS = ["mode", "railway", "quantity", "spectrum", "scale", "picked_hz", "pins", "receivers", "traffic"];
+import { varyFromView } from "./vary-link.js";
+
+export const VIEW_FIELDS = ["mode", "railway", "quantity", "spectrum", "scale", "picked_hz", "pins", "receivers", "traffic", "vary"];
 
 const kind = (x) => (x === null ? "null" : Array.isArray(x) ? "an array" : typeof x);
 
@@ -179,6 +181,8 @@ export function readView(view, ctx) {
   }
   const out = { mode, railway, quantity, spectrum, db: scale === "db", pick, pins, receivers };
   if (axles !== undefined) out.axles = axles;
+  // The uncertainty panel's ranges (web/vary-link.js), read in the link's form.
+  out.vary = view.vary === undefined ? null : varyFromView(view.vary, new Set(Object.keys(defaults)));
   return out;
 }
 

@@ -15,6 +15,8 @@
 //   mode=road|rail         the vibration source (railway mode, issue 5)
 //   track=fra1..fra6|german-low|german-high, cars=<n>, car_m=<m>, bogie_m=<m>, axle_m=<m>,
 //   tph=<trains per hour>, wheelset=<m_w/m1>   the railway's fields (written in rail mode only)
+//   vary=<key>:<lo>:<hi>[:log],..., samples=<N>, seed=<S>   the uncertainty panel's ranges
+//                          (web/vary-link.js)
 //   axles=<n>              axles per vehicle of the counted traffic (a whole number, 1 to
 //                          limits.axles_max; the flow is v·3600/(u0·axles), web/traffic.js)
 // Only what differs from the defaults is written, so the default state has no fragment.
@@ -22,6 +24,8 @@
 // MAX_FRAGMENT characters) is reported and falls back to the default; nothing read here is
 // ever put into the page as HTML. The bounds and the choices the engine enforces come from the
 // binding's limits() (the `limits` argument below).
+
+import { readVary, varyParts, VARY_NAMES } from "./vary-link.js";
 
 export const MAX_FRAGMENT = 4096;
 export const MAX_ENTRIES = 64;
@@ -114,6 +118,7 @@ export function encodeState(state, keys, defaults, railDefaults, limits) {
   }
   if (state.pick !== undefined && state.pick !== limits.picked_hz.default) parts.push(`f=${numberString(state.pick)}`);
   if (state.axles !== undefined && limits.axles_default !== undefined && state.axles !== limits.axles_default) parts.push(`axles=${numberString(state.axles)}`);
+  parts.push(...varyParts(state.vary));
   (state.pins || []).forEach((p, i) => {
     parts.push(`pin=${pinText(p, keys, defaults, (state.pinRails || [])[i], railDefaults)}`);
   });
@@ -183,6 +188,8 @@ export function decodeState(hash, keys, validate, validateRail, limits, describe
       const x = parseNumber(value);
       if (Number.isInteger(x) && x >= 1 && x <= limits.axles_max) out.axles = x;
       else out.bad.push(`${label}: axles per vehicle must be a whole number from 1 to ${limits.axles_max}`);
+    } else if (VARY_NAMES.includes(name)) {
+      readVary(out, name, value, label, known);
     } else if (name === "mode") {
       if (MODES.includes(value)) out.mode = value;
       else out.bad.push(`${label}: mode is one of ${MODES.join(", ")}`);

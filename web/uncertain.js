@@ -87,8 +87,8 @@ function drawn(model) {
 
 /**
  * Wire the uncertainty panel. `ctx`: {model, words, specs, vary (the initial ranges, from
- * the link: {rows: [{key, lo, hi, log}], samples, seed} or null), onVary(vary) (the ranges
- * changed: the link and the export follow)}. Returns {draw(), vary()}: draw() is a layer of
+ * the link: {rows: [{key, lo, hi, log}], samples, seed} or null)}. The ranges live in the page
+ * model's `vary` field (so the link and the JSON export's view follow them). Returns {draw(), vary()}: draw() is a layer of
  * the main redraw; vary() the ranges in use.
  */
 export function setupUncertain(wasm, ctx) {
@@ -164,10 +164,24 @@ export function setupUncertain(wasm, ctx) {
   const bandWorker = latestWorker((m) => (bandStatus.textContent = `The band did not start: ${m}`));
 
   const vary = () => ({ rows: rows.map((r) => ({ ...r })), samples, seed });
+  const SELF = {}; // the source of this panel's own writes to the model
+  /** The ranges changed here: the model (so the link and the export) follows. */
   const changed = () => {
-    if (ctx.onVary) ctx.onVary(vary());
+    model.set({ vary: rows.length ? vary() : null }, { source: SELF });
     schedule();
   };
+  // Ranges from elsewhere (a link pasted, a file imported): shown here.
+  model.onChange(({ changed: names, state, source }) => {
+    if (source === SELF || !names.has("vary")) return;
+    const v = state.vary || { rows: [], samples: 64, seed: 1 };
+    rows = v.rows.map((r) => ({ ...r }));
+    samples = v.samples;
+    seed = v.seed;
+    samplesInput.value = String(samples);
+    seedInput.value = String(seed);
+    renderRows();
+    schedule();
+  });
 
   function numberField(labelText, value, rule, apply, unit) {
     const wrap = document.createElement("span");

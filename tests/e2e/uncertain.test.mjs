@@ -4,7 +4,7 @@
 // traffic (the share inside the χ² band after 16 realisations; Cancel stops it).
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { stat } from "node:fs/promises";
+import { readFile, stat } from "node:fs/promises";
 import { execFileSync } from "node:child_process";
 import { ROOT, commit, openPage, distinctColours, settle } from "./helpers.mjs";
 
@@ -115,6 +115,27 @@ test("ranges: the band's p50 equals groundvib psd --vary; LO = HI gives the curv
   await page.waitForFunction(() => /outside its allowed range/.test(document.getElementById("band-error").textContent), null, { timeout: 30000 });
   assert.match(await page.textContent("#band-error"), /damping = -1 is outside its allowed range/i);
   await commit(page, ".vary-row .vary-lo", "0.03");
+  await page.click(".vary-row .vary-remove");
+});
+
+test("ranges: in the link fragment and the JSON export's view, and read back from a link", async () => {
+  await page.click("#vary-add");
+  await commit(page, ".vary-row .vary-lo", "0.001");
+  await commit(page, ".vary-row .vary-hi", "0.002");
+  await page.check(".vary-row .vary-log");
+  await page.waitForFunction(() => /vary=damping:0\.001:0\.002:log/.test(location.hash), null, { timeout: 10000 });
+  assert.match(await page.evaluate(() => location.hash), /samples=32&seed=7/);
+  const [d] = await Promise.all([page.waitForEvent("download"), page.click("#export-json")]);
+  const view = JSON.parse((await readFile(await d.path())).toString("utf8")).view;
+  assert.deepEqual(view.vary, { rows: [{ key: "damping", lo: 0.001, hi: 0.002, log: true }], samples: 32, seed: 7 });
+  const other = await session.open("#v=25&vary=damping:0.001:0.002:log,v:20:30&samples=16&seed=3");
+  assert.deepEqual(await other.$$eval(".vary-row select", (s) => s.map((x) => x.value)), ["damping", "v"]);
+  assert.equal(await other.inputValue(".vary-row .vary-hi"), "0.002");
+  assert.equal(await other.isChecked(".vary-row .vary-log"), true);
+  assert.equal(await other.inputValue("#vary-samples"), "16");
+  await other.click("#uncertain > summary");
+  await other.waitForFunction(() => /16 samples ready \(seed 3\)/.test(document.getElementById("band-status").textContent), null, { timeout: 30000 });
+  assert.equal(await other.textContent("#url-note").then((t) => /vary/.test(t || "")), false, "no note about the ranges");
   await page.click(".vary-row .vary-remove");
 });
 
