@@ -857,11 +857,11 @@ fn uncertainty_binding_answers_and_names_bad_ranges() {
         .find(|e| get(e, "key").as_string().as_deref() == Some("s_y0"))
         .unwrap();
     assert!((get(&s_y0, "value").as_f64().unwrap() - 0.5).abs() < 1e-9);
-    // LO = HI: the band is the curve
+    // LO = HI = the drawn value (the paper's damping): the band is the curve
     let fixed = obj(&[
         ("key", "damping".into()),
-        ("lo", 0.05.into()),
-        ("hi", 0.05.into()),
+        ("lo", 0.00146.into()),
+        ("hi", 0.00146.into()),
     ]);
     let b = uncertainty_band(obj(&[]), JsValue::NULL, band_request(fixed, 4.0)).unwrap();
     let p50: js_sys::Array = get(&b, "p50").into();
