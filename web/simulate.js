@@ -107,29 +107,31 @@ export function setupSimulate(wasm, ctx) {
     share.dataset.realisations = String(n);
     share.textContent = `After ${n} realisation${n === 1 ? "" : "s"}: ${pct.toFixed(1)} % of the ${resolved} resolved frequencies are inside the 95 % χ² band (${lo.toFixed(3)} to ${hi.toFixed(3)} times the analytical curve).`;
     if (!canvases.every(fit)) return;
-    try {
-      const arias = wasm.draw_simulation(
-        canvases[0],
-        canvases[1],
-        canvases[2],
-        {
-          frequency_hz: b.frequency_hz,
-          resolved: b.resolved,
-          theory: b.theory,
-          average,
-          realisations: n,
-          unit: b.unit,
-          quantity: b.quantity,
-          length_m: b.length_m,
-          period_s: b.period_s,
-          axles: b.snapshot ? b.snapshot.axles : [],
-          record: b.snapshot ? b.snapshot.record : [],
-        },
-        window.devicePixelRatio || 1,
-      );
-      canvases.forEach((c, i) => c.setAttribute("aria-label", arias[i]));
-    } catch (e) {
-      status.textContent = `Not drawn: ${words.plain(e)}`;
+    const data = {
+      frequency_hz: b.frequency_hz,
+      resolved: b.resolved,
+      theory: b.theory,
+      average,
+      realisations: n,
+      unit: b.unit,
+      quantity: b.quantity,
+      length_m: b.length_m,
+      period_s: b.period_s,
+      axles: b.snapshot ? b.snapshot.axles : [],
+      record: b.snapshot ? b.snapshot.record : [],
+    };
+    // One canvas per task (the page's thread is never held long); the snapshot once.
+    const which = n === 1 ? [0, 1, 2] : [2];
+    for (const i of which) {
+      setTimeout(() => {
+        try {
+          const only = canvases.map((c, j) => (j === i ? c : null));
+          const arias = wasm.draw_simulation(only[0], only[1], only[2], data, window.devicePixelRatio || 1);
+          canvases[i].setAttribute("aria-label", arias[i]);
+        } catch (e) {
+          status.textContent = `Not drawn: ${words.plain(e)}`;
+        }
+      }, 0);
     }
   }
 }

@@ -27,7 +27,8 @@ self.addEventListener("message", async (e) => {
       for (let first = 0; first < total; first += batch) {
         const count = Math.min(batch, total - first);
         const r = simulate_batch(params, null, { ...request, first, count });
-        self.postMessage({ id, progress: r });
+        // the frequencies, the theory and the snapshot once; then the periodograms' sums
+        self.postMessage({ id, progress: first === 0 ? r : { sum: r.sum, count: r.count } });
       }
       self.postMessage({ id, done: true, ms: performance.now() - t0 });
     } else {

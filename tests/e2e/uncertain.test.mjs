@@ -140,13 +140,19 @@ test("ranges: in the link fragment and the JSON export's view, and read back fro
 });
 
 test("simulate traffic: after 16 realisations at least 90 % inside the χ² band; Cancel stops it", async () => {
+  await page.evaluate(() => {
+    window.__simLong = [];
+    new PerformanceObserver((l) => window.__simLong.push(...l.getEntries().map((e) => e.duration))).observe({ type: "longtask" });
+  });
   await page.click("#sim-run");
   await page.waitForFunction(() => document.getElementById("sim-share").dataset.realisations === "16", null, { timeout: 120000 });
   const share = Number(await page.getAttribute("#sim-share", "data-share"));
   assert.ok(share >= 0.9, `share inside the χ² band after 16 realisations: ${share}`);
   assert.match(await page.textContent("#sim-share"), /After 16 realisations: [\d.]+ % of the \d+ resolved frequencies are inside the 95 % χ² band/);
   for (const id of ["sim-road", "sim-record", "sim-spectrum"]) assert.ok((await distinctColours(page, id)) > 3, `${id} drawn`);
-  assert.match(await page.getAttribute("#sim-spectrum", "aria-label"), /averaged periodogram of 16 realisations/);
+  await page.waitForFunction(() => /averaged periodogram of (16|64) realisations/.test(document.getElementById("sim-spectrum").getAttribute("aria-label")), null, { timeout: 20000 });
+  const long = await page.evaluate(() => window.__simLong);
+  console.log(`long tasks while simulating: ${long.map((d) => Math.round(d)).join(", ") || "none"} ms`);
   await page.click("#sim-cancel");
   const n = Number(await page.getAttribute("#sim-status", "data-cancelled"));
   assert.ok(n >= 16 && n < 64, `cancelled after ${n}`);

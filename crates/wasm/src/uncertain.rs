@@ -487,15 +487,16 @@ struct SimPlot {
 /// on `record` the ground record at the receiver over one period, on `spectrum` the averaged
 /// periodogram over the analytical curve with the 95 % χ² band (resolved frequencies only).
 /// `sim = {frequency_hz, resolved, theory, average, realisations, unit, quantity, length_m,
-/// period_s, axles, record}`. Returns the text alternatives `[road, record, spectrum]`.
+/// period_s, axles, record}`. A canvas given as `null` is not drawn (the page draws each in a
+/// task of its own). Returns the text alternatives `[road, record, spectrum]`.
 ///
 /// # Errors
 /// A JS `Error`: `simulation` for data that are not one, `canvas`.
 #[wasm_bindgen]
 pub fn draw_simulation(
-    road: HtmlCanvasElement,
-    record: HtmlCanvasElement,
-    spectrum: HtmlCanvasElement,
+    road: Option<HtmlCanvasElement>,
+    record: Option<HtmlCanvasElement>,
+    spectrum: Option<HtmlCanvasElement>,
     sim: JsValue,
     dpr: f64,
 ) -> Result<Vec<String>, JsValue> {
@@ -529,7 +530,9 @@ pub fn draw_simulation(
             .collect(),
         alpha: 0.9,
     });
-    small::draw(&road, &r).map_err(canvas_error)?;
+    if let Some(c) = &road {
+        small::draw(c, &r).map_err(canvas_error)?;
+    }
     // the record
     let mut rec = Small::new(
         &format!("The {} at the receiver", s.quantity.name()),
@@ -551,7 +554,9 @@ pub fn draw_simulation(
         width: 1.0,
         points: s.record.clone(),
     });
-    small::draw(&record, &rec).map_err(canvas_error)?;
+    if let Some(c) = &record {
+        small::draw(c, &rec).map_err(canvas_error)?;
+    }
     // the spectrum
     let keep: Vec<usize> = (0..s.frequency_hz.len())
         .filter(|&i| s.resolved.get(i).copied().unwrap_or(false))
@@ -614,7 +619,9 @@ pub fn draw_simulation(
         &f,
         &pick(&s.theory, hi),
     ));
-    small::draw(&spectrum, &sp).map_err(canvas_error)?;
+    if let Some(c) = &spectrum {
+        small::draw(c, &sp).map_err(canvas_error)?;
+    }
     Ok(vec![
         format!("{} axles on a {} m ring road at t = 0, their masses up to {} kg.", s.axles.len(), sig4(l), sig4(top)),
         format!("The simulated {} at the receiver over one period of {} s.", s.quantity.name(), sig4(s.period_s)),
