@@ -25,6 +25,8 @@ import { setupMeasured } from "./measured.js";
 import { setupDecide } from "./decide.js";
 import { setupTraffic } from "./traffic.js";
 import { setupSummary } from "./summary.js";
+import { setupUncertain } from "./uncertain.js";
+import { setupSimulate } from "./simulate.js";
 
 /** Source of the changes read from a link. */
 const LINK = "link";
@@ -66,6 +68,7 @@ function start(wasm) {
       pick: limits.picked_hz.default,
       receivers: [],
       axles: limits.axles_default,
+      vary: null,
     },
     initial: {
       params: restored.params,
@@ -76,6 +79,7 @@ function start(wasm) {
       railway: restored.railway,
       pick: restored.pick,
       axles: restored.axles,
+      vary: restored.vary,
     },
     validate: bindingChecks(wasm),
   });
@@ -140,6 +144,9 @@ function start(wasm) {
   const decide = setupDecide(wasm, { explorer, model, redraw, words, axles: traffic.axles });
   backend.addLayer(decide.draw);
   setupSummary({ explorer, model, canvas, duration: decide.duration, words });
+  const uncertain = setupUncertain(wasm, { model, words, specs, vary: model.get().vary });
+  backend.addLayer(uncertain.draw);
+  setupSimulate(wasm, { model, words });
   if (embed) {
     document.body.classList.add("embed");
     for (const el of document.querySelectorAll("header, footer, main > section, .workbench > section:not(.plot):not(.controls)")) el.hidden = true;
@@ -159,6 +166,7 @@ function start(wasm) {
         railway: { ...RAIL_DEFAULTS, ...read.railway },
         pick: read.pick === undefined ? limits.picked_hz.default : read.pick,
         axles: read.axles === undefined ? limits.axles_default : read.axles,
+        vary: read.vary || null,
         pins: [],
       },
       { source: LINK },

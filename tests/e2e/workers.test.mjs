@@ -58,7 +58,7 @@ test("index.html preloads every module app.js imports and lists every worker scr
     assert.ok(copied.has(f), `${f} is not copied by Trunk`);
   }
   for (const f of preloaded) assert.ok(seen.has(f), `${f} is preloaded but not imported`);
-  for (const w of ["compute-worker.js", "teach-worker.js", "measured-worker.js", "worker-serve.js"]) assert.ok(copied.has(w), `${w} is not copied by Trunk`);
+  for (const w of ["compute-worker.js", "teach-worker.js", "measured-worker.js", "worker-serve.js", "decide-worker.js", "uncertain-worker.js"]) assert.ok(copied.has(w), `${w} is not copied by Trunk`);
 });
 
 test("no console errors, no request off the origin", () => {

@@ -784,6 +784,7 @@ pub fn rms_vs_distance(
 pub const PARALLEL_MIN_POINTS: usize = 64;
 
 /// Contiguous chunks of the grid dealt to each thread of [`Model::curve_parallel`].
+#[cfg(not(target_arch = "wasm32"))]
 const CHUNKS_PER_THREAD: usize = 8;
 
 /// `work` over `0..n` on at most `threads` threads (each with at least
