@@ -36,6 +36,12 @@ pub const TIME_STEP_REL_TOL: f64 = 0.01;
 
 /// Agreement with the independent reference values of the paper case (relative).
 pub const TEST_REFERENCE_REL: f64 = 1e-6;
+/// The engine's curve against values it wrote into a fixture earlier (relative), e.g.
+/// `tests/data/records/site_spectra.csv`: both meet [`GROUND_REL_TOL`], and the worst actual
+/// error of the integral at that tolerance is about 6e-9 (`examples/tolstudy`), so a change of
+/// quadrature moves such values by up to about 1e-8; 1e-7 leaves room without hiding a change of
+/// the physics.
+pub const TEST_STORED_CURVE_REL: f64 = 1e-7;
 /// Closed-form spatial transform against a direct numerical transform (relative).
 pub const TEST_TRANSFORM_REL: f64 = 1e-6;
 /// Incoherent line source: `(2 pi)^2 ∫|G|^2 q/(2 pi) dgamma` against `q ∫ |H|^2 dx` (relative).

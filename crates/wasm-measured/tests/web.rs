@@ -44,6 +44,7 @@ fn off() -> web_sys::OffscreenCanvas {
     web_sys::OffscreenCanvas::new(800, 500).unwrap()
 }
 
+use groundvib_engine::tolerances::TEST_STORED_CURVE_REL;
 use groundvib_engine::{Convention, Model, Params, Quantity};
 use groundvib_measured::{Measured, MeasuredReader};
 
@@ -188,7 +189,7 @@ fn measured_spectra_fit_v_r_and_damping() {
             let (x, y) = (x.as_f64().unwrap(), y.as_f64().unwrap());
             let want = model.psd_at(x, Quantity::Velocity, Convention::TwoSidedRad);
             assert!(
-                (y / want - 1.0).abs() < 1e-9,
+                (y / want - 1.0).abs() < TEST_STORED_CURVE_REL,
                 "{d} m, {x} Hz: {y} vs {want}"
             );
             checked += 1;
