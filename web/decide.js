@@ -11,25 +11,13 @@
 import { fmt, prettyUnit } from "./format.js";
 import { numberBox } from "./commit.js";
 import { inRange, rangeWords } from "./words.js";
+import { fit } from "./limits.js";
 
 /** The pause after the last change before the statistics are computed again, ms. */
 const PAUSE_MS = 150;
 /** The duration's default, s (as `groundvib stats --duration`). */
 export const DEFAULT_DURATION_S = 60;
 
-/** Size a canvas to its CSS box at device resolution; false when it has no box. */
-function fit(canvas) {
-  const r = canvas.getBoundingClientRect();
-  const dpr = window.devicePixelRatio || 1;
-  if (r.width < 2 || r.height < 2) return false;
-  const w = Math.round(r.width * dpr);
-  const h = Math.round(r.height * dpr);
-  if (canvas.width !== w || canvas.height !== h) {
-    canvas.width = w;
-    canvas.height = h;
-  }
-  return true;
-}
 
 /** A <dt>/<dd> pair. */
 function pair(term, value, key) {

@@ -6,7 +6,8 @@
 // the record at the receiver) and the averaged periodogram after 1, 4, 16 and 64
 // realisations over the analytical curve with the 95 % χ² band, and says the share of the
 // resolved frequencies inside it.
-import { fit, latestWorker } from "./uncertain.js";
+import { fit } from "./limits.js";
+import { latestWorker } from "./uncertain.js";
 
 /** Realisations after which the average is drawn. */
 const MILESTONES = [1, 4, 16, 64];

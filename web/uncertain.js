@@ -11,25 +11,13 @@
 // The simulation of the traffic process itself lives in web/simulate.js.
 import { fmt } from "./format.js";
 import { numberBox } from "./commit.js";
+import { fit } from "./limits.js";
 
 /** The pause after the last change before the panel is computed again, ms. */
 const PAUSE_MS = 250;
 /** Frequencies of the band's plot. */
 const BAND_POINTS = 120;
 
-/** Size a canvas to its CSS box at device resolution; false when it has no box. */
-export function fit(canvas) {
-  const r = canvas.getBoundingClientRect();
-  const dpr = window.devicePixelRatio || 1;
-  if (r.width < 2 || r.height < 2) return false;
-  const w = Math.round(r.width * dpr);
-  const h = Math.round(r.height * dpr);
-  if (canvas.width !== w || canvas.height !== h) {
-    canvas.width = w;
-    canvas.height = h;
-  }
-  return true;
-}
 
 /**
  * A worker that answers one request at a time: `ask(message, onAnswer)` drops the answer of

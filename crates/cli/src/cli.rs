@@ -23,7 +23,7 @@ use groundvib_engine::presets;
 use groundvib_engine::railway::{Railway, RailwayConfig};
 use groundvib_engine::report::Report;
 use groundvib_engine::road::{IsoClass, TrackClass};
-use groundvib_engine::simulation::{chi2_band, Simulation};
+use groundvib_engine::simulation::{chi2_band, realisation_seed, Simulation};
 use groundvib_engine::solve::{criterion_margin, solve, Margin, Unsolved, Variable};
 use groundvib_engine::source::SourceKind;
 use groundvib_engine::spectrum::{F_MAX_HZ, F_MIN_HZ};
@@ -1695,17 +1695,6 @@ fn bands_cmd(a: &BandsArgs) -> Result<Output, Failure> {
         }
     };
     Ok(Output { stdout, warnings })
-}
-
-/// The seed of realisation `i` of a run seeded with `seed` (SplitMix64 of both: distinct
-/// streams for neighbouring seeds).
-fn realisation_seed(seed: u64, i: u64) -> u64 {
-    let mut z = seed
-        .wrapping_mul(0x9E37_79B9_7F4A_7C15)
-        .wrapping_add(i.wrapping_add(1).wrapping_mul(0xBF58_476D_1CE4_E5B9));
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^ (z >> 31)
 }
 
 /// `groundvib simulate`: the averaged periodogram of simulated realisations against the

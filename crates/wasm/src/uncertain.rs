@@ -7,7 +7,7 @@
 //! engine's (`assess::uncertainty`, `model::simulation`).
 
 use groundvib_engine::format::sig4;
-use groundvib_engine::simulation::{chi2_band, Simulation};
+use groundvib_engine::simulation::{chi2_band, realisation_seed, Simulation};
 use groundvib_engine::spectrum::F_MAX_HZ;
 use groundvib_engine::uncertainty::{elasticities, percentile_band, Vary};
 use groundvib_engine::{Convention, Error, FrequencyGrid, Method, Model, Quantity};
@@ -371,17 +371,6 @@ fn thirty() -> f64 {
 
 /// Samples of the snapshot's record.
 const RECORD_SAMPLES: usize = 512;
-
-/// The seed of realisation `i` of a run seeded with `seed` (SplitMix64 of both), as
-/// `groundvib simulate`.
-fn realisation_seed(seed: u64, i: u64) -> u64 {
-    let mut z = seed
-        .wrapping_mul(0x9E37_79B9_7F4A_7C15)
-        .wrapping_add(i.wrapping_add(1).wrapping_mul(0xBF58_476D_1CE4_E5B9));
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^ (z >> 31)
-}
 
 /// A batch of realisations of the random traffic process on a ring road (engine
 /// `model::simulation`, as `groundvib simulate`; road only): for `request = {seed, first,

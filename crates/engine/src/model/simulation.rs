@@ -384,6 +384,26 @@ fn poisson(rng: &mut ChaCha8Rng, mean: f64) -> usize {
     }
 }
 
+/// The seed of realisation `i` of a run seeded with `seed`: the SplitMix64 finaliser
+/// (Steele, Lea & Flood 2014) of both, so that neighbouring seeds and realisations give
+/// distinct streams. `groundvib simulate` and the page's simulation use it, so that one seed
+/// gives the same realisations in both.
+///
+/// ```
+/// use groundvib_engine::simulation::realisation_seed;
+/// assert_eq!(realisation_seed(1, 0), realisation_seed(1, 0));
+/// assert_ne!(realisation_seed(1, 0), realisation_seed(1, 1));
+/// assert_ne!(realisation_seed(1, 0), realisation_seed(2, 0));
+/// ```
+pub fn realisation_seed(seed: u64, i: u64) -> u64 {
+    let mut z = seed
+        .wrapping_mul(0x9E37_79B9_7F4A_7C15)
+        .wrapping_add(i.wrapping_add(1).wrapping_mul(0xBF58_476D_1CE4_E5B9));
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
 /// The ratio band of an average of `n` realisations' periodograms about its expectation at
 /// confidence `level` (e.g. 0.95): the quantiles of `χ²_ν/ν` with `ν = 2n/3` equivalent
 /// degrees of freedom (see the module docs), by the Wilson–Hilferty cube-root approximation
