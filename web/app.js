@@ -143,7 +143,7 @@ function start(wasm) {
   const traffic = setupTraffic({ model, words, limits });
   const decide = setupDecide(wasm, { explorer, model, redraw, words, axles: traffic.axles });
   backend.addLayer(decide.draw);
-  setupSummary({ explorer, model, canvas, duration: decide.duration, words });
+  setupSummary({ model, canvas, duration: decide.duration, report: decide.report, words });
   const uncertain = setupUncertain(wasm, { model, words, specs, vary: model.get().vary });
   backend.addLayer(uncertain.draw);
   setupSimulate(wasm, { model, words });
@@ -219,6 +219,10 @@ function start(wasm) {
       return wasm.compute_curve(main.params, main.options, 0, main.options.points);
     },
     measured,
+    /** Promise of the time statistics of the state as drawn over `duration` s (the panel's worker). */
+    timeStats: (duration) => decide.timeStats(duration),
+    /** Promise of the engine's summary report of the state as drawn (criteria ids, duration s). */
+    report: (ids, duration) => decide.report(ids, duration),
   };
 }
 

@@ -1,20 +1,38 @@
-// groundvib explorer: the worker that solves a criterion (issue 14) off the page's thread.
-// A module worker from the page's own origin (CSP script-src 'self'), listed as a Trunk
-// copy-file in web/index.html; it starts its own instance of the wasm module and answers
-// each message {id, params, railway, request} with {id, result} or {id, error: {message,
-// key}}. The page (web/decide.js) drops answers that a newer request has overtaken.
-import init, { solve_criterion } from "./groundvib-wasm.js";
+// groundvib explorer: the worker of the decision panels (issue 14): the groundvib-assess wasm
+// module (crates/wasm-assess), started when a panel is first used. A module worker from the
+// page's own origin (CSP script-src 'self'), listed as a Trunk copy-file in web/index.html;
+// its side of the calls is web/worker-serve.js, the page's web/worker-rpc.js. Calls:
+//   solve({params, railway, request})            → solve_criterion's answer;
+//   time_stats({state, duration_s, size: [w, h]}) → {out, bitmap}: the statistics and their
+//                                                   plot, drawn here on an OffscreenCanvas;
+//   report({state, criteria, duration_s})          → the summary's content.
+// `state` is the main plot as drawn ({params, options, frequency_hz, psd}); every call carries
+// it, so calls may come in any order. The page (web/decide.js) starts one worker for the
+// solver and one for the rest, and drops answers that a newer request has overtaken.
+import init, { Assess, solve_criterion } from "./groundvib-assess.js";
+import { serve, withTransfer } from "./worker-serve.js";
 
-const ready = init({ module_or_path: new URL("./groundvib-wasm_bg.wasm", import.meta.url) });
+const ready = init({ module_or_path: new URL("./groundvib-assess_bg.wasm", import.meta.url) });
+let assess = null;
 
-self.addEventListener("message", async (e) => {
-  const { id, params, railway, request } = e.data;
-  try {
-    await ready;
-    const t0 = performance.now();
-    const result = solve_criterion(params, railway, request);
-    self.postMessage({ id, result, ms: performance.now() - t0 });
-  } catch (err) {
-    self.postMessage({ id, error: { message: err && err.message ? err.message : String(err), key: err && err.key ? err.key : "" } });
-  }
+function setState(s) {
+  if (!assess) assess = new Assess();
+  assess.set_state(s.params, s.options, s.frequency_hz, s.psd);
+}
+
+serve(ready, {
+  solve({ params, railway, request }) {
+    return solve_criterion(params, railway, request);
+  },
+  time_stats({ state, duration_s, size }) {
+    setState(state);
+    const canvas = new OffscreenCanvas(size[0], size[1]);
+    const out = assess.time_stats(duration_s, canvas);
+    const bitmap = canvas.transferToImageBitmap();
+    return withTransfer({ out, bitmap }, [bitmap]);
+  },
+  report({ state, criteria, duration_s }) {
+    setState(state);
+    return assess.report(criteria, duration_s);
+  },
 });

@@ -1,23 +1,29 @@
 // groundvib explorer: from the spectrum to a decision (issue 14). DOM wiring only; the
-// physics is the engine's, through the wasm module:
+// physics is the engine's, through the groundvib-assess wasm module, which runs in module
+// workers (web/decide-worker.js) started when a panel is first used, so that neither its
+// download nor its computing holds the page's first plot or thread:
 //   * the "Time statistics" panel: the spectral moments, Rice's rates, Davenport's expected
 //     maximum of the plotted quantity over the plotted band for a duration, the probability of
-//     exceeding a level (plot), and for velocity the estimated PPV beside DIN 4150-3;
+//     exceeding a level (plot, drawn in the worker), and for velocity the estimated PPV
+//     beside DIN 4150-3;
 //   * a criterion solved for the largest speed, the smallest distance or the largest flow, in
-//     a dedicated module worker (web/decide-worker.js) so that the page never waits on it;
+//     a worker of its own (a solve takes up to a second: the statistics do not wait for it);
 //     "Apply" sets the parameter through the page model;
+//   * the content of the one-page summary (report()).
 // The panel is computed only while open, once the sliders pause (the moments are integrated
-// by adaptive quadrature, as `groundvib stats`).
+// by adaptive quadrature, as `groundvib stats`); an answer overtaken by a newer state is
+// dropped.
 import { fmt, prettyUnit } from "./format.js";
 import { numberBox } from "./commit.js";
 import { inRange, rangeWords } from "./words.js";
 import { fit } from "./limits.js";
+import { blit, plotState, startWorker } from "./worker-rpc.js";
 
 /** The pause after the last change before the statistics are computed again, ms. */
 const PAUSE_MS = 150;
 /** The duration's default, s (as `groundvib stats --duration`). */
 export const DEFAULT_DURATION_S = 60;
-
+const WORKER_URL = new URL("./decide-worker.js", import.meta.url);
 
 /** A <dt>/<dd> pair. */
 function pair(term, value, key) {
@@ -31,13 +37,17 @@ function pair(term, value, key) {
 
 /**
  * Wire the decision panels. `ctx`: {explorer, model, words, axles() (axles per vehicle of
- * the counted traffic; default 2)}. Returns {draw(), stats()}:
- * draw() is a layer of the main redraw (it schedules the open panel); stats() the last time
- * statistics (or null), for the summary.
+ * the counted traffic; default 2)}. Returns {draw(), stats(), duration(), report(ids,
+ * duration), timeStats(duration)}: draw() is a layer of the main redraw (it keeps the state as
+ * drawn and schedules the open panel); stats() the last time statistics shown (or null);
+ * report() and timeStats() promise the engine's answers for the state as drawn.
  */
 export function setupDecide(wasm, ctx) {
   const { explorer, words } = ctx;
   const $ = (id) => document.getElementById(id);
+  let drawn = null; // the main plot's state as drawn: {params, options, frequency_hz, psd}
+  let statsWorker = null; // the time statistics and the summary
+  const stats = () => (statsWorker ||= startWorker(WORKER_URL));
 
   // ---- time statistics ------------------------------------------------------------------
   const panel = $("timestats");
@@ -52,6 +62,7 @@ export function setupDecide(wasm, ctx) {
   let duration = DEFAULT_DURATION_S;
   let last = null;
   let timer = 0;
+  let asked = 0; // the newest time statistics asked for
   durationInput.value = String(duration);
   const rule = { min: 0, minInclusive: false };
   const box = numberBox(durationInput, {
@@ -62,34 +73,54 @@ export function setupDecide(wasm, ctx) {
     apply: (x) => {
       const before = duration;
       duration = x;
-      const refused = compute();
-      if (refused) {
-        duration = before; // the engine's reason is said at the box
-        throw refused;
-      }
+      // the engine may still refuse it (too short for one expected up-crossing): then the
+      // duration before is restored and the reason said at the box
+      compute().then((refused) => {
+        if (refused && duration === x) {
+          duration = before;
+          box.refused(words.plain(refused));
+        }
+      });
     },
     describe: words.plain,
   });
 
-  /** Compute and show the open panel; returns the engine's refusal of the duration, if any. */
-  function compute() {
+  /** The time statistics of the state as drawn over `d` s: {out, bitmap} from the worker. */
+  function askStats(d, size) {
+    if (!drawn) return Promise.reject(Object.assign(new Error("no curve yet"), { key: "state" }));
+    return stats().call("time_stats", { state: drawn, duration_s: d, size });
+  }
+
+  /**
+   * Compute and show the open panel; resolves to the engine's refusal of the duration, if
+   * any (null otherwise, or when overtaken by a newer request).
+   */
+  async function compute() {
     clearTimeout(timer);
     timer = 0;
-    if (!panel.open || !fit(canvas)) return null;
+    if (!panel.open || !drawn || !fit(canvas)) return null;
+    const id = ++asked;
+    const d = duration;
     performance.mark("timestats-start");
     let r;
     try {
-      r = explorer.time_stats(duration, canvas);
+      r = await askStats(d, [canvas.width, canvas.height]);
     } catch (e) {
+      if (id !== asked) return null;
       if (e && e.key === "duration_s") return e;
       status.textContent = `Not computed: ${words.plain(e)}`;
       return null;
     }
+    if (id !== asked) {
+      r.bitmap.close();
+      return null;
+    }
+    blit(canvas, r.bitmap);
     performance.measure("timestats", "timestats-start");
-    last = r;
+    last = r.out;
     status.textContent = "";
-    canvas.setAttribute("aria-label", r.aria);
-    show(r);
+    canvas.setAttribute("aria-label", r.out.aria);
+    show(r.out);
     return null;
   }
 
@@ -165,8 +196,8 @@ export function setupDecide(wasm, ctx) {
     solveCrit.appendChild(o);
   }
   solveCrit.value = "fta-residential-night";
-  let worker = null;
-  let asked = 0; // the id of the newest request
+  let solver = null; // a worker of its own: a solve does not hold the statistics
+  let solveAsked = 0; // the id of the newest request
   let answer = null; // {result, state} of the answer shown
   let pending = null; // {id, state, request} of the newest request
   const WHAT = { speed: "largest speed", distance: "smallest distance", flow: "largest flow" };
@@ -174,16 +205,6 @@ export function setupDecide(wasm, ctx) {
   const unitOf = (u) => (u === "1/h" ? "vehicles/h" : u);
   const axles = () => (ctx.axles ? ctx.axles() : 2);
 
-  function startWorker() {
-    if (worker) return worker;
-    worker = new Worker(new URL("./decide-worker.js", import.meta.url), { type: "module" });
-    worker.addEventListener("message", (e) => onAnswer(e.data));
-    worker.addEventListener("error", (e) => {
-      solveStatus.textContent = `The solver did not start: ${e.message || "worker error"}`;
-      solveRun.disabled = false;
-    });
-    return worker;
-  }
   /** The state as drawn (what the bands panel shows): the solve starts from it. */
   const drawnState = () => (ctx.model.shown ? ctx.model.shown.state : ctx.model.get());
 
@@ -192,15 +213,22 @@ export function setupDecide(wasm, ctx) {
     const summary = ctx.model.shown && ctx.model.shown.summary;
     const band = summary ? summary.band_hz : [0.5, 100];
     const request = { criterion: solveCrit.value, variable: solveFor.value, axles: axles(), band: [band[0], band[1]] };
-    asked += 1;
-    pending = { id: asked, state, request };
+    solveAsked += 1;
+    pending = { id: solveAsked, state, request };
     answer = null;
     solveApply.hidden = true;
     solveResult.textContent = "";
     delete solveResult.dataset.status;
     solveStatus.textContent = "Solving…";
     solveRun.setAttribute("aria-busy", "true");
-    startWorker().postMessage({ id: asked, params: { ...state.params }, railway: state.mode === "rail" ? { ...state.railway } : null, request });
+    const id = solveAsked;
+    solver ||= startWorker(WORKER_URL);
+    solver
+      .call("solve", { params: { ...state.params }, railway: state.mode === "rail" ? { ...state.railway } : null, request })
+      .then(
+        (result) => onAnswer({ id, result }),
+        (error) => onAnswer({ id, error }),
+      );
   });
 
   function onAnswer(msg) {
@@ -264,8 +292,9 @@ export function setupDecide(wasm, ctx) {
   function schedule() {
     clearTimeout(timer);
     timer = setTimeout(() => {
-      const refused = compute();
-      if (refused) box.refused(words.plain(refused));
+      compute().then((refused) => {
+        if (refused) box.refused(words.plain(refused));
+      });
     }, PAUSE_MS);
   }
   panel.addEventListener("toggle", () => {
@@ -273,13 +302,25 @@ export function setupDecide(wasm, ctx) {
   });
 
   return {
-    /** The main redraw drew a new curve: compute the open panel again once things pause. */
-    draw() {
+    /** The main redraw drew a new curve: keep its state; compute the open panel once things pause. */
+    draw(layer) {
+      drawn = plotState(explorer, layer);
       if (panel.open) schedule();
     },
-    /** The last time statistics, or null. */
+    /** The last time statistics shown, or null. */
     stats: () => last,
     /** The duration in use, s. */
     duration: () => duration,
+    /** Promise of the engine's summary of the state as drawn (criteria ids, duration s). */
+    report(ids, d = duration) {
+      if (!drawn) return Promise.reject(Object.assign(new Error("no curve yet"), { key: "state" }));
+      return stats().call("report", { state: drawn, criteria: ids, duration_s: d });
+    },
+    /** Promise of the time statistics of the state as drawn over `d` s (no drawing kept). */
+    async timeStats(d = duration) {
+      const r = await askStats(d, [64, 32]);
+      r.bitmap.close();
+      return r.out;
+    },
   };
 }

@@ -8,6 +8,7 @@
 // resolved frequencies inside it.
 import { fit } from "./limits.js";
 import { latestWorker } from "./uncertain.js";
+import { assessLoaded } from "./wasm.js";
 
 /** Realisations after which the average is drawn. */
 const MILESTONES = [1, 4, 16, 64];
@@ -94,7 +95,7 @@ export function setupSimulate(wasm, ctx) {
     const b = acc.first;
     const n = acc.count;
     const average = acc.sum.map((x) => x / n);
-    const [lo, hi] = wasm.periodogram_chi2_band(n, 0.95);
+    const [lo, hi] = assessLoaded().periodogram_chi2_band(n, 0.95);
     let inside = 0;
     let resolved = 0;
     for (let i = 0; i < average.length; i++) {
@@ -127,7 +128,7 @@ export function setupSimulate(wasm, ctx) {
       setTimeout(() => {
         try {
           const only = canvases.map((c, j) => (j === i ? c : null));
-          const arias = wasm.draw_simulation(only[0], only[1], only[2], data, window.devicePixelRatio || 1);
+          const arias = assessLoaded().draw_simulation(only[0], only[1], only[2], data, window.devicePixelRatio || 1);
           canvases[i].setAttribute("aria-label", arias[i]);
         } catch (e) {
           status.textContent = `Not drawn: ${words.plain(e)}`;

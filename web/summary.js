@@ -20,7 +20,7 @@ th,td{border:1px solid #bbb;padding:0.2rem 0.4rem;text-align:left;vertical-align
 @media print{body{margin:0;max-width:none}h2{break-after:avoid}table,img{break-inside:avoid}}`;
 
 /**
- * The summary's HTML. `r`: Explorer.report(); `png`: the plot as a data URL (or null);
+ * The summary's HTML. `r`: the engine's report (Assess.report, through web/decide.js); `png`: the plot as a data URL (or null);
  * `meta`: {when (a Date), link (the page's URL with the state), quantity, duration}.
  */
 export function summaryHtml(r, png, meta) {
@@ -88,30 +88,39 @@ export function summaryHtml(r, png, meta) {
 }
 
 /**
- * Wire the summary button. `ctx`: {explorer, model, canvas (the main plot), duration() (the
- * time statistics' duration, s), words}.
+ * Wire the summary button. `ctx`: {model, canvas (the main plot), duration() (the time
+ * statistics' duration, s), report(ids, duration) (a promise of the engine's report of the
+ * state as drawn, from web/decide.js), words}.
  */
 export function setupSummary(ctx) {
-  const { explorer, model, canvas, words } = ctx;
+  const { model, canvas, words } = ctx;
   const button = document.getElementById("export-summary");
   const status = document.getElementById("share-status");
-  button.addEventListener("click", () => {
+  button.addEventListener("click", async () => {
     if (!model.shown) return;
     const ids = [...document.querySelectorAll("#criteria-list input[type=checkbox]:checked")].map((b) => b.value);
-    let r;
-    try {
-      r = explorer.report(ids, ctx.duration());
-    } catch (e) {
-      status.textContent = `No summary: ${words.plain(e)}`;
-      return;
-    }
+    // the plot as it is now, before the report is awaited
     let png = null;
     try {
       png = canvas.toDataURL("image/png");
     } catch {
       png = null;
     }
-    const html = summaryHtml(r, png, { when: new Date(), link: location.href, quantity: model.get().quantity, duration: ctx.duration() });
+    const duration = ctx.duration();
+    const link = location.href;
+    const quantity = model.get().quantity;
+    button.setAttribute("aria-busy", "true");
+    status.textContent = "Making the summary…";
+    let r;
+    try {
+      r = await ctx.report(ids, duration);
+    } catch (e) {
+      status.textContent = `No summary: ${words.plain(e)}`;
+      return;
+    } finally {
+      button.removeAttribute("aria-busy");
+    }
+    const html = summaryHtml(r, png, { when: new Date(), link, quantity, duration });
     download(new Blob([html], { type: "text/html" }), "groundvib-summary.html");
     status.textContent = "Summary made: one HTML file with the parameters, the bands and verdicts, the time statistics, the caveats and the plot; open it and print it to PDF if you need one.";
   });

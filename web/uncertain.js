@@ -12,6 +12,7 @@
 import { fmt } from "./format.js";
 import { numberBox } from "./commit.js";
 import { fit } from "./limits.js";
+import { assessLoaded, loadAssess } from "./wasm.js";
 
 /** The pause after the last change before the panel is computed again, ms. */
 const PAUSE_MS = 250;
@@ -30,10 +31,18 @@ export function latestWorker(onError) {
   let handler = null;
   function start() {
     worker = new Worker(new URL("./uncertain-worker.js", import.meta.url), { type: "module" });
+    // the answers are drawn on this thread with the same module: its bindings first
+    const drawing = loadAssess();
     worker.addEventListener("message", (e) => {
       if (e.data.id !== asked) return;
       if (e.data.done || e.data.error || e.data.result) busy = false;
-      if (handler) handler(e.data);
+      const h = handler;
+      drawing.then(
+        () => {
+          if (e.data.id === asked && h) h(e.data);
+        },
+        (err) => onError(`the drawing module did not load (${err && err.message ? err.message : err})`),
+      );
     });
     worker.addEventListener("error", (e) => {
       busy = false;
@@ -355,7 +364,7 @@ export function setupUncertain(wasm, ctx) {
   function drawBand() {
     if (!lastBand || !fit(canvas)) return;
     try {
-      const aria = wasm.draw_uncertainty_band(canvas, lastBand, window.devicePixelRatio || 1);
+      const aria = assessLoaded().draw_uncertainty_band(canvas, lastBand, window.devicePixelRatio || 1);
       canvas.setAttribute("aria-label", aria);
     } catch (e) {
       bandStatus.textContent = `Not drawn: ${words.plain(e)}`;

@@ -41,3 +41,28 @@ export function loadWasm() {
 export function coreModule() {
   return compiled;
 }
+
+let assessReady = null;
+let assessBindings = null;
+
+/**
+ * Resolves to the groundvib-assess bindings (the decision and uncertainty panels' module,
+ * crates/wasm-assess), fetched and started on this thread the first time it is asked for:
+ * the uncertainty panels draw their answers here. Not part of the first load.
+ */
+export function loadAssess() {
+  if (!assessReady) {
+    assessReady = (async () => {
+      const m = await import("./groundvib-assess.js");
+      await m.default({ module_or_path: new URL("./groundvib-assess_bg.wasm", import.meta.url) });
+      assessBindings = m;
+      return m;
+    })();
+  }
+  return assessReady;
+}
+
+/** The groundvib-assess bindings once loadAssess() resolved (null before). */
+export function assessLoaded() {
+  return assessBindings;
+}

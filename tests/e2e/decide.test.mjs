@@ -49,8 +49,9 @@ test("time statistics: the page's values equal groundvib stats for the same stat
   await page.click("#timestats > summary");
   await commit(page, "#ts-duration", "120");
   await waitStats(120);
-  const shown = await page.evaluate(() => {
-    const r = window.groundvibExplorer.time_stats(120, document.getElementById("ts-plot"));
+  const shown = await page.evaluate(async () => {
+    // the engine's statistics of the state as drawn, asked of the panel's worker again
+    const r = await window.groundvibPage.timeStats(120);
     return { r, expectedMax: Number(document.querySelector("#ts-values").dataset.expectedMax) };
   });
   assert.equal(shown.r.expected_max, shown.expectedMax, "the panel shows what the binding computed");
@@ -103,9 +104,9 @@ test("time statistics: a bad duration is named in plain words and changes nothin
   await page.waitForFunction(() => !document.getElementById("ts-duration-error").hidden, null, { timeout: 10000 });
   assert.match(await page.textContent("#ts-duration-error"), /zero up-crossings/);
   assert.equal(await page.evaluate(() => document.querySelector("#ts-values").dataset.expectedMax), before, "the values stay");
-  const key = await page.evaluate(() => {
+  const key = await page.evaluate(async () => {
     try {
-      window.groundvibExplorer.time_stats(NaN, document.getElementById("ts-plot"));
+      await window.groundvibPage.timeStats(NaN);
       return null;
     } catch (e) {
       return e.key;
@@ -177,9 +178,9 @@ test("solve: the smallest distance for VC-E, in a worker; Apply sets the slider 
   const li = await page.$$eval("#criteria-result li", (lis) => lis.map((l) => l.textContent).find((t) => t.startsWith("VC-E")));
   const shown = Number(li.match(/is ([\d.]+) dB/)[1]);
   assert.ok(shown <= 0.05, `the margin shown: ${li}`);
-  const margin = await page.evaluate(() => {
-    // The engine's own report of the explorer's state (the bands panel draws in a worker).
-    const r = window.groundvibExplorer.report(["vc-e"], 60);
+  const margin = await page.evaluate(async () => {
+    // The engine's own report of the state as drawn (the bands panel draws in a worker).
+    const r = await window.groundvibPage.report(["vc-e"], 60);
     return r.criteria[0].margin_db;
   });
   assert.ok(Math.abs(margin) <= 0.05, `worst-band margin after Apply: ${margin} dB`);
@@ -300,7 +301,7 @@ test("the one-page summary: a self-contained HTML file with the engine's report,
     assert.ok(html.includes(text), `${text} in the summary`);
   }
   assert.match(html, /<td>Vehicle speed<\/td><td>v<\/td><td class="n">25<\/td><td>m\/s<\/td>/);
-  const report = await page.evaluate((ids) => window.groundvibExplorer.report(ids, 60), ticked);
+  const report = await page.evaluate((ids) => window.groundvibPage.report(ids, 60), ticked);
   assert.equal(report.criteria.length, ticked.length);
   for (const c of report.criteria) assert.ok(html.includes(c.label.replace(/&/g, "&amp;")), c.label);
   const bin = await cli();

@@ -3,7 +3,8 @@
 //! What the three browser modules of groundvib share (each is its own wasm module: the core
 //! explorer on the page and in the compute workers, the teaching panels and the measured-data
 //! analysis in their workers): the one contract between JS and the engine ([`convert`]: JS
-//! values in and out, every error a JS `Error` with a `key`), the display [`options`], the
+//! values in and out, every error a JS `Error` with a `key`), the main plot's state as drawn
+//! handed to a worker ([`drawn`]), the display [`options`], the
 //! bounds ([`limits`]), and the plots ([`small`], [`plot`]) drawn through a `plotters` backend
 //! on a page's `<canvas>` or on an `OffscreenCanvas` in a worker ([`canvas`]).
 //!
@@ -13,6 +14,7 @@
 
 pub mod canvas;
 pub mod convert;
+pub mod drawn;
 pub mod limits;
 pub mod measured_options;
 pub mod options;

@@ -24,19 +24,16 @@ use groundvib_engine::bands::{curve_band_rms, velocity_level_db, V_REF_ISO_M_S, 
 use groundvib_engine::criteria::{Criterion, Shape};
 use groundvib_engine::format::sig4;
 use groundvib_engine::ground::FeatureKind;
-use groundvib_engine::railway::RailwayConfig;
 use groundvib_engine::synthesis::from_curve;
 use groundvib_engine::{Convention, Curve, Error, FrequencyGrid, Model, Quantity};
-use groundvib_wasm_shared::convert::{
-    self, canvas_error, option_error, options_from_js, params_from_js, state_error, to_js_error,
-};
+use groundvib_wasm_shared::convert::{self, canvas_error, option_error, state_error, to_js_error};
+use groundvib_wasm_shared::drawn::Drawn;
 use groundvib_wasm_shared::limits::{check_picked_hz, MAX_RECORD_SAMPLES};
 use groundvib_wasm_shared::plot::{hex, SwatchStyle};
 use groundvib_wasm_shared::small::{
     self, Bars, Dash, Legend, Line, Marker, PlacedText, Plan, Small,
 };
 use groundvib_wasm_shared::stage::Stage;
-use groundvib_wasm_shared::Options;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
@@ -243,12 +240,8 @@ fn value(stage: Stage, model: &Model, w: f64) -> f64 {
 }
 
 /// What the panels draw from: the last state the page set.
-struct State {
-    model: Model,
-    railway: Option<RailwayConfig>,
-    options: Options,
-    curve: Curve,
-}
+/// The main plot's state as drawn.
+type State = Drawn;
 
 /// A synthesised record and its Welch PSD (one-sided per Hz, in the record's quantity).
 struct Synth {
@@ -321,39 +314,7 @@ impl Teach {
         frequency_hz: Vec<f64>,
         psd: Vec<f64>,
     ) -> Result<(), JsValue> {
-        let p = params_from_js(&params)?;
-        let (options, railway) = options_from_js(&options).map_err(to_js_error)?;
-        if frequency_hz.len() < 2 || frequency_hz.len() != psd.len() {
-            return Err(to_js_error(option_error(
-                "curve",
-                format!(
-                    "{} frequencies and {} PSD values: at least two of each, as many",
-                    frequency_hz.len(),
-                    psd.len()
-                ),
-            )));
-        }
-        let model = match &railway {
-            Some(r) => Model::railway(&p, &r.build(&p).map_err(to_js_error)?),
-            None => Model::new(&p),
-        };
-        let n = frequency_hz.len();
-        let curve = Curve {
-            frequency_hz,
-            psd,
-            unit: options.spectrum.unit(options.quantity),
-            quantity: options.quantity,
-            convention: options.spectrum,
-            evaluations: vec![0; n],
-            converged: true,
-            cell_averaged: railway.is_some(),
-        };
-        self.state = Some(State {
-            model,
-            railway,
-            options,
-            curve,
-        });
+        self.state = Some(Drawn::from_js(&params, &options, frequency_hz, psd)?);
         Ok(())
     }
 

@@ -31,11 +31,9 @@
 #![forbid(unsafe_code)]
 
 mod compute;
-mod decide;
 mod limits;
 mod pins;
 mod receivers;
-mod uncertain;
 
 use groundvib_engine::criteria::{Shape, CRITERIA};
 use groundvib_engine::format::sig4;
@@ -57,13 +55,13 @@ use web_sys::HtmlCanvasElement;
 use compute::{model_of, Item, Part};
 
 pub use compute::compute_curve;
-pub use decide::solve_criterion;
 pub use groundvib_wasm_shared::convert::to_js_error as js_error;
 pub use groundvib_wasm_shared::convert::{params_from_js, Failure};
-pub use limits::{limits, DPR_MAX, DPR_MIN, MAX_RECORD_SAMPLES, PICK_DEFAULT_HZ, PICK_MAX_HZ};
+pub use limits::{
+    limits, traffic_limits, DPR_MAX, DPR_MIN, MAX_RECORD_SAMPLES, PICK_DEFAULT_HZ, PICK_MAX_HZ,
+};
 pub use pins::MAX_PINS;
 pub use receivers::MAX_RECEIVERS;
-pub use uncertain::{sensitivities, simulate_batch, uncertainty_band};
 
 /// Install the panic hook (a panic would still be a bug: no input is meant to reach one).
 #[wasm_bindgen(start)]

@@ -94,3 +94,18 @@ pub fn limits() -> JsValue {
         chain_stages: Stage::ALL,
     })
 }
+
+/// The bounds of counted traffic for the page's boxes: `{axles_default, axles_max}` (axles
+/// per vehicle: a whole number from 1 to the engine's `MAX_AXLES_PER_VEHICLE`).
+#[wasm_bindgen]
+pub fn traffic_limits() -> JsValue {
+    #[derive(Serialize)]
+    struct Out {
+        axles_default: f64,
+        axles_max: f64,
+    }
+    to_js(&Out {
+        axles_default: groundvib_engine::traffic::DEFAULT_AXLES_PER_VEHICLE,
+        axles_max: groundvib_engine::traffic::MAX_AXLES_PER_VEHICLE,
+    })
+}

@@ -24,6 +24,10 @@ pub struct Traffic {
     pub w0: f64,
 }
 
+/// Axles per vehicle of a traffic count when none are given (a two-axle car; `groundvib
+/// --axles`, the page's axles box).
+pub const DEFAULT_AXLES_PER_VEHICLE: f64 = 2.0;
+
 /// Most axles per vehicle in a traffic count.
 pub const MAX_AXLES_PER_VEHICLE: f64 = 100.0;
 

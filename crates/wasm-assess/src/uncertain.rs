@@ -18,6 +18,7 @@ use web_sys::HtmlCanvasElement;
 use groundvib_wasm_shared::convert::{
     self, canvas_error, option_error, params_from_js, to_js_error,
 };
+use groundvib_wasm_shared::limits::clamp_dpr;
 use groundvib_wasm_shared::small::{self, Bars, Dash, Legend, Line, Small};
 
 /// The model's railway from the page's `railway` object (`null`: road).
@@ -297,11 +298,7 @@ pub fn draw_uncertainty_band(
         &format!("PSD ({unit})"),
         (f[0], f[f.len() - 1]),
     );
-    s.dpr = if dpr.is_finite() {
-        dpr.clamp(crate::DPR_MIN, crate::DPR_MAX)
-    } else {
-        1.0
-    };
+    s.dpr = clamp_dpr(dpr);
     s.legend = Legend::Above;
     s.lines
         .push(line("p90".into(), small::SKY, Dash::Solid, 1.2, f, &b.p90));
@@ -492,11 +489,7 @@ pub fn draw_simulation(
     dpr: f64,
 ) -> Result<Vec<String>, JsValue> {
     let s: SimPlot = read(sim, "simulation")?;
-    let dpr = if dpr.is_finite() {
-        dpr.clamp(crate::DPR_MIN, crate::DPR_MAX)
-    } else {
-        1.0
-    };
+    let dpr = clamp_dpr(dpr);
     let l = s.length_m;
     // the road
     let width = (l / 800.0).max(1.0);

@@ -1,9 +1,9 @@
 //! From the spectrum to a decision, for the page: the time statistics of the plotted quantity
 //! over the plotted band with a plot of the probability that a level is exceeded in the
-//! duration ([`Explorer::time_stats`]), the peak particle velocity estimated from them beside
+//! duration ([`Assess::time_stats`]), the peak particle velocity estimated from them beside
 //! the DIN 4150-3 short-term guide values as commonly reproduced, a criterion solved for the
 //! speed, the distance or the flow ([`solve_criterion`], run by the page in a Web Worker) and
-//! the content of a one-page summary ([`Explorer::report`]). The physics is the engine's
+//! the content of a one-page summary ([`Assess::report`]). The physics is the engine's
 //! (`assess::stats`, `assess::din4150`, `assess::solve`, `assess::report`).
 
 use std::cell::RefCell;
@@ -19,9 +19,9 @@ use groundvib_engine::traffic::axle_spacing_from_flow;
 use groundvib_engine::{Convention, Curve, Error, Quantity};
 use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
-use web_sys::HtmlCanvasElement;
+use web_sys::OffscreenCanvas;
 
-use crate::Explorer;
+use crate::Assess;
 use groundvib_wasm_shared::convert::{
     self, canvas_error, option_error, params_from_js, state_error, to_js_error,
 };
@@ -76,7 +76,7 @@ impl DinJs {
     }
 }
 
-/// What [`Explorer::time_stats`] returns.
+/// What [`Assess::time_stats`] returns.
 #[derive(Serialize)]
 struct TimeStatsJs {
     quantity: Quantity,
@@ -148,7 +148,7 @@ fn ppv_of(t: &TimeStats, curve: &Curve, convention: Convention) -> PpvJs {
 }
 
 #[wasm_bindgen]
-impl Explorer {
+impl Assess {
     /// The time statistics of the plotted quantity over the plotted band (the spectral moments
     /// by the engine's adaptive quadrature, `Model::moments`, as `groundvib stats`; then
     /// `TimeStats`: Rice's rates, the irregularity factor, Vanmarcke's bandwidth, Davenport's
@@ -164,15 +164,11 @@ impl Explorer {
     /// # Errors
     /// A JS `Error` with key `duration_s` for a duration that is not a finite number above 0 s
     /// or too short for one expected zero up-crossing; `state` without a curve; `canvas`.
-    pub fn time_stats(
-        &self,
-        duration_s: f64,
-        canvas: HtmlCanvasElement,
-    ) -> Result<JsValue, JsValue> {
+    pub fn time_stats(&self, duration_s: f64, canvas: OffscreenCanvas) -> Result<JsValue, JsValue> {
         let s = self
             .state
             .as_ref()
-            .ok_or_else(|| state_error("no curve yet"))?;
+            .ok_or_else(|| state_error("no state yet: call set_state first"))?;
         if !(duration_s.is_finite() && duration_s > 0.0) {
             return Err(to_js_error(option_error(
                 "duration_s",
@@ -284,7 +280,7 @@ impl Explorer {
     /// the parameters with units, the one-third-octave velocity bands, the verdicts of the
     /// criteria `criteria` (ids), the overall level, the velocity's time statistics over
     /// `duration_s` and the caveats, over the plotted band; with `ppv` (the velocity's
-    /// expected max |v| beside DIN 4150-3, as in [`Explorer::time_stats`]) and
+    /// expected max |v| beside DIN 4150-3, as in [`Assess::time_stats`]) and
     /// `expected_abs_max`, `expected_abs_max_sd` (m/s).
     ///
     /// # Errors
@@ -294,7 +290,7 @@ impl Explorer {
         let s = self
             .state
             .as_ref()
-            .ok_or_else(|| state_error("no curve yet"))?;
+            .ok_or_else(|| state_error("no state yet: call set_state first"))?;
         let mut list: Vec<&Criterion> = Vec::new();
         for id in criteria.iter() {
             let id = id.as_string().unwrap_or_default();
@@ -357,7 +353,7 @@ struct SolveRequest {
 }
 
 fn two() -> f64 {
-    DEFAULT_AXLES
+    groundvib_engine::traffic::DEFAULT_AXLES_PER_VEHICLE
 }
 
 /// What [`solve_criterion`] answers.
@@ -475,22 +471,4 @@ fn rekey(e: Error) -> Error {
     } else {
         option_error("band", e.to_string())
     }
-}
-
-/// The axles per vehicle of counted traffic when none are given (as `groundvib --axles`).
-pub const DEFAULT_AXLES: f64 = 2.0;
-
-/// The bounds of counted traffic for the page's boxes: `{axles_default, axles_max}` (axles
-/// per vehicle: a whole number from 1 to the engine's `MAX_AXLES_PER_VEHICLE`).
-#[wasm_bindgen]
-pub fn traffic_limits() -> JsValue {
-    #[derive(Serialize)]
-    struct Out {
-        axles_default: f64,
-        axles_max: f64,
-    }
-    convert::to_js(&Out {
-        axles_default: DEFAULT_AXLES,
-        axles_max: groundvib_engine::traffic::MAX_AXLES_PER_VEHICLE,
-    })
 }

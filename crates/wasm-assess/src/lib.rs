@@ -1,0 +1,75 @@
+//! # groundvib-assess
+//!
+//! The browser module of the explorer's decision and uncertainty panels, loaded when one of
+//! them is first opened (the page's first plot does not wait for it):
+//!
+//! * [`Assess`]: the time statistics of the plotted quantity with the exceedance plot and the
+//!   PPV beside DIN 4150-3 ([`Assess::time_stats`], drawn on an `OffscreenCanvas`), and the
+//!   content of the one-page summary ([`Assess::report`]), from the main plot's state as drawn;
+//! * [`solve_criterion`]: the largest speed, smallest distance or largest flow that meets a
+//!   criterion;
+//! * [`sensitivities`], [`uncertainty_band`], [`simulate_batch`]: the elasticities, the
+//!   percentile band and the realisations of the random traffic process, with
+//!   [`draw_uncertainty_band`], [`draw_simulation`] and [`periodogram_chi2_band`] for their
+//!   plots.
+//!
+//! The page runs the computations in module workers (`web/decide-worker.js`,
+//! `web/uncertain-worker.js`). It holds no physics: that is the engine's (`assess::stats`,
+//! `assess::din4150`, `assess::solve`, `assess::report`, `assess::uncertainty`,
+//! `model::simulation`).
+//!
+//! ```js
+//! const a = new Assess();
+//! a.set_state(params, options, frequency_hz, psd); // the main plot as drawn
+//! const stats = a.time_stats(60, new OffscreenCanvas(600, 300));
+//! ```
+
+#![forbid(unsafe_code)]
+
+mod decide;
+mod uncertain;
+
+use groundvib_wasm_shared::drawn::Drawn;
+use wasm_bindgen::prelude::*;
+
+pub use decide::solve_criterion;
+pub use uncertain::{
+    draw_simulation, draw_uncertainty_band, periodogram_chi2_band, sensitivities, simulate_batch,
+    uncertainty_band,
+};
+
+/// The decision panels' view of the main plot: its state as drawn ([`Assess::set_state`]),
+/// from which the time statistics and the summary are computed.
+#[wasm_bindgen]
+#[derive(Default)]
+pub struct Assess {
+    state: Option<Drawn>,
+}
+
+#[wasm_bindgen]
+impl Assess {
+    /// A view without a state.
+    #[wasm_bindgen(constructor)]
+    pub fn new() -> Assess {
+        console_error_panic_hook::set_once();
+        Assess { state: None }
+    }
+
+    /// The state to assess: `params` and `options` as drawn on the main plot (as for
+    /// `Explorer.update`: `{quantity, spectrum, dpr, railway, ...}`) and the main curve as
+    /// computed (`frequency_hz`, `psd` in the options' quantity and convention).
+    ///
+    /// # Errors
+    /// A JS `Error` naming the bad key, or (key `curve`) for a curve of fewer than two
+    /// frequencies or arrays of different lengths; the state before is kept.
+    pub fn set_state(
+        &mut self,
+        params: JsValue,
+        options: JsValue,
+        frequency_hz: Vec<f64>,
+        psd: Vec<f64>,
+    ) -> Result<(), JsValue> {
+        self.state = Some(Drawn::from_js(&params, &options, frequency_hz, psd)?);
+        Ok(())
+    }
+}

@@ -1,0 +1,258 @@
+//! Binding tests of the decision and uncertainty module in headless Chromium: the time
+//! statistics and the summary of a state as drawn, a criterion solved for, the
+//! sensitivities, the percentile band and the traffic simulation; every bad request named by
+//! its key, never a panic.
+#![cfg(target_arch = "wasm32")]
+
+#[path = "../../wasm-shared/tests/support/mod.rs"]
+mod support;
+
+use groundvib_assess::{sensitivities, simulate_batch, solve_criterion, uncertainty_band, Assess};
+use groundvib_wasm::Explorer;
+use support::*;
+use wasm_bindgen::JsValue;
+use wasm_bindgen_test::*;
+
+wasm_bindgen_test_configure!(run_in_browser);
+
+fn velocity() -> JsValue {
+    obj(&[("quantity", "velocity".into())])
+}
+
+/// Hand `ex` the state of the explorer's curve for `params` (velocity), as the page does.
+fn drawn(ex: &mut Assess, params: &[(&str, JsValue)]) {
+    let mut main = Explorer::new(canvas());
+    main.update(obj(params), velocity()).unwrap();
+    let c = main.curve();
+    ex.set_state(
+        obj(params),
+        velocity(),
+        f64s(&get(&c, "frequency_hz")),
+        f64s(&get(&c, "psd")),
+    )
+    .unwrap();
+}
+
+#[wasm_bindgen_test]
+fn time_stats_name_a_bad_duration_and_never_panic() {
+    let mut ex = Assess::new();
+    // no state yet
+    assert_eq!(
+        error_key(&ex.time_stats(60.0, off()).unwrap_err()).as_deref(),
+        Some("state")
+    );
+    // a state that is not one: named, and the view keeps none
+    let e = ex
+        .set_state(obj(&[]), velocity(), vec![1.0], vec![1.0])
+        .unwrap_err();
+    assert_eq!(error_key(&e).as_deref(), Some("curve"));
+    let e = ex
+        .set_state(
+            obj(&[("v", (-1.0).into())]),
+            velocity(),
+            vec![1.0, 2.0],
+            vec![1.0, 1.0],
+        )
+        .unwrap_err();
+    assert_eq!(error_key(&e).as_deref(), Some("v"));
+    drawn(&mut ex, &[]);
+    let s = ex.time_stats(60.0, off()).unwrap();
+    let (m0, rms) = (
+        get(&get(&s, "moments"), "m0").as_f64().unwrap(),
+        get(&s, "rms").as_f64().unwrap(),
+    );
+    assert!((m0.sqrt() / rms - 1.0).abs() < 1e-12);
+    assert!(
+        get(&s, "expected_abs_max").as_f64().unwrap() > get(&s, "expected_max").as_f64().unwrap()
+    );
+    let ppv = get(&s, "ppv");
+    assert_eq!(array_len(&get(&ppv, "lines")), 3);
+    for bad in [f64::NAN, -1.0, 0.0, f64::INFINITY, 1e-6] {
+        let e = ex.time_stats(bad, off()).unwrap_err();
+        assert_eq!(
+            error_key(&e).as_deref(),
+            Some("duration_s"),
+            "{bad}: {}",
+            message(&e)
+        );
+        assert!(message(&e).contains("duration"), "{}", message(&e));
+    }
+    // the summary's content, and a bad criterion named
+    let r = ex
+        .report(js_sys::Array::of1(&"fta-cat1".into()), 60.0)
+        .unwrap();
+    assert_eq!(array_len(&get(&r, "criteria")), 1);
+    let e = ex
+        .report(js_sys::Array::of1(&"nope".into()), 60.0)
+        .unwrap_err();
+    assert_eq!(error_key(&e).as_deref(), Some("criteria"));
+    let e = ex.report(js_sys::Array::new(), f64::NAN).unwrap_err();
+    assert_eq!(error_key(&e).as_deref(), Some("duration_s"));
+}
+
+#[wasm_bindgen_test]
+fn solve_criterion_answers_and_names_bad_requests() {
+    let req = |pairs: &[(&str, JsValue)]| {
+        let mut all = vec![
+            ("criterion", JsValue::from("vc-e")),
+            ("variable", JsValue::from("distance")),
+            (
+                "band",
+                js_sys::Array::of2(&0.5.into(), &100.0.into()).into(),
+            ),
+        ];
+        all.extend(pairs.iter().cloned());
+        obj(&all)
+    };
+    // dense traffic (u0 = 5 m) against VC-E: about 31 m (as `groundvib solve`)
+    let r = solve_criterion(obj(&[("u0", 5.0.into())]), JsValue::NULL, req(&[])).unwrap();
+    assert_eq!(get(&r, "status").as_string().as_deref(), Some("solved"));
+    assert!((get(&r, "value").as_f64().unwrap() / 30.917 - 1.0).abs() < 1e-3);
+    let r = solve_criterion(obj(&[]), JsValue::NULL, req(&[])).unwrap();
+    assert_eq!(
+        get(&r, "status").as_string().as_deref(),
+        Some("met_everywhere")
+    );
+    let r = solve_criterion(obj(&[("u0", 5.0.into())]), JsValue::NULL, req(&[])).unwrap();
+    assert_eq!(get(&r, "key").as_string().as_deref(), Some("a"));
+    assert!(get(&r, "margin_db").as_f64().unwrap().abs() < 0.05);
+    for (pairs, key) in [
+        (vec![("criterion", JsValue::from("nope"))], "criterion"),
+        (vec![("variable", JsValue::from("mass"))], "variable"),
+        (
+            vec![("band", js_sys::Array::of2(&10.0.into(), &1.0.into()).into())],
+            "band",
+        ),
+        (
+            vec![
+                ("variable", JsValue::from("flow")),
+                ("axles", JsValue::from(0.5)),
+            ],
+            "axles",
+        ),
+        (
+            vec![(
+                "bracket",
+                js_sys::Array::of2(&(-1.0).into(), &5.0.into()).into(),
+            )],
+            "bracket",
+        ),
+    ] {
+        let e = solve_criterion(obj(&[]), JsValue::NULL, req(&pairs)).unwrap_err();
+        assert_eq!(error_key(&e).as_deref(), Some(key), "{}", message(&e));
+    }
+    let e = solve_criterion(obj(&[("v", (-3.0).into())]), JsValue::NULL, req(&[])).unwrap_err();
+    assert_eq!(error_key(&e).as_deref(), Some("v"));
+    let e = solve_criterion(obj(&[]), JsValue::NULL, JsValue::from(3)).unwrap_err();
+    assert_eq!(error_key(&e).as_deref(), Some("request"));
+}
+
+/// A band request with one range `vary`.
+fn band_request(vary: JsValue, samples: f64) -> JsValue {
+    obj(&[
+        ("vary", js_sys::Array::of1(&vary).into()),
+        ("samples", samples.into()),
+        ("seed", 3.0.into()),
+        ("quantity", "velocity".into()),
+        (
+            "band",
+            js_sys::Array::of2(&0.5.into(), &100.0.into()).into(),
+        ),
+        ("points", 12.0.into()),
+    ])
+}
+
+#[wasm_bindgen_test]
+fn uncertainty_binding_answers_and_names_bad_ranges() {
+    // the elasticities: S_y0's is 0.5
+    let req = obj(&[
+        ("quantity", "velocity".into()),
+        (
+            "band",
+            js_sys::Array::of2(&0.5.into(), &100.0.into()).into(),
+        ),
+    ]);
+    let r = sensitivities(obj(&[]), JsValue::NULL, req).unwrap();
+    let list: js_sys::Array = get(&r, "elasticities").into();
+    let s_y0 = list
+        .iter()
+        .find(|e| get(e, "key").as_string().as_deref() == Some("s_y0"))
+        .unwrap();
+    assert!((get(&s_y0, "value").as_f64().unwrap() - 0.5).abs() < 1e-9);
+    // LO = HI = the drawn value (the paper's damping): the band is the curve
+    let fixed = obj(&[
+        ("key", "damping".into()),
+        ("lo", 0.00146.into()),
+        ("hi", 0.00146.into()),
+    ]);
+    let b = uncertainty_band(obj(&[]), JsValue::NULL, band_request(fixed, 4.0)).unwrap();
+    let p50: js_sys::Array = get(&b, "p50").into();
+    let curve: js_sys::Array = get(&b, "curve").into();
+    for (x, c) in p50.iter().zip(curve.iter()) {
+        assert!((x.as_f64().unwrap() / c.as_f64().unwrap() - 1.0).abs() < 1e-12);
+    }
+    // bad ranges name the key, never panic
+    for (vary, key) in [
+        (
+            obj(&[
+                ("key", "nope".into()),
+                ("lo", 1.0.into()),
+                ("hi", 2.0.into()),
+            ]),
+            "vary.nope",
+        ),
+        (
+            obj(&[
+                ("key", "v".into()),
+                ("lo", 30.0.into()),
+                ("hi", 20.0.into()),
+            ]),
+            "vary.v",
+        ),
+        (
+            obj(&[
+                ("key", "damping".into()),
+                ("lo", (-1.0).into()),
+                ("hi", 0.1.into()),
+            ]),
+            "vary.damping",
+        ),
+        (
+            obj(&[
+                ("key", "v".into()),
+                ("lo", f64::NAN.into()),
+                ("hi", 20.0.into()),
+            ]),
+            "vary.v",
+        ),
+    ] {
+        let e = uncertainty_band(obj(&[]), JsValue::NULL, band_request(vary, 4.0)).unwrap_err();
+        assert_eq!(error_key(&e).as_deref(), Some(key), "{}", message(&e));
+    }
+    let ok = obj(&[
+        ("key", "v".into()),
+        ("lo", 20.0.into()),
+        ("hi", 30.0.into()),
+    ]);
+    let e = uncertainty_band(obj(&[]), JsValue::NULL, band_request(ok, 1.0)).unwrap_err();
+    assert_eq!(error_key(&e).as_deref(), Some("samples"));
+    let e = uncertainty_band(obj(&[]), JsValue::NULL, JsValue::from(3)).unwrap_err();
+    assert_eq!(error_key(&e).as_deref(), Some("request"));
+    // the simulation: a batch, and its bad inputs
+    let sim = |pairs: &[(&str, JsValue)]| {
+        let mut all = vec![("first", JsValue::from(0.0)), ("count", JsValue::from(1.0))];
+        all.extend(pairs.iter().cloned());
+        obj(&all)
+    };
+    let r = simulate_batch(obj(&[]), JsValue::NULL, sim(&[("length_m", 256.0.into())])).unwrap();
+    assert_eq!(get(&r, "count").as_f64(), Some(1.0));
+    for (pairs, key) in [
+        (vec![("length_m", JsValue::from(1.0))], "length_m"),
+        (vec![("count", JsValue::from(0.0))], "realisations"),
+    ] {
+        let e = simulate_batch(obj(&[]), JsValue::NULL, sim(&pairs)).unwrap_err();
+        assert_eq!(error_key(&e).as_deref(), Some(key), "{}", message(&e));
+    }
+    let e = simulate_batch(obj(&[]), obj(&[]), sim(&[])).unwrap_err();
+    assert_eq!(error_key(&e).as_deref(), Some("railway"));
+}
