@@ -143,7 +143,7 @@ function start(wasm) {
   const traffic = setupTraffic({ model, words, limits });
   const decide = setupDecide(wasm, { explorer, model, redraw, words, axles: traffic.axles });
   backend.addLayer(decide.draw);
-  setupSummary({ model, canvas, duration: decide.duration, report: decide.report, words });
+  setupSummary({ model, canvas, duration: decide.duration, report: decide.report, href: () => (link.write(), location.href), words });
   const uncertain = setupUncertain(wasm, { model, words, specs, vary: model.get().vary });
   backend.addLayer(uncertain.draw);
   setupSimulate(wasm, { model, words });
@@ -199,6 +199,7 @@ function start(wasm) {
         await redraw.idle();
         await teach.idle();
         if (redraw.busy() || teach.busy()) continue;
+        link.flush(); // the fragment waits for a pause: idle means it is written
         return;
       }
     },

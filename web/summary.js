@@ -88,7 +88,8 @@ export function summaryHtml(r, png, meta) {
 }
 
 /**
- * Wire the summary button. `ctx`: {model, canvas (the main plot), duration() (the time
+ * Wire the summary button. `ctx`: {model, canvas (the main plot), href() (the page's link,
+ * written now), duration() (the time
  * statistics' duration, s), report(ids, duration) (a promise of the engine's report of the
  * state as drawn, from web/decide.js), words}.
  */
@@ -107,7 +108,7 @@ export function setupSummary(ctx) {
       png = null;
     }
     const duration = ctx.duration();
-    const link = location.href;
+    const link = ctx.href ? ctx.href() : location.href;
     const quantity = model.get().quantity;
     button.setAttribute("aria-busy", "true");
     status.textContent = "Making the summary…";

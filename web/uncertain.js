@@ -338,6 +338,7 @@ export function setupUncertain(wasm, ctx) {
     bandStatus.textContent = `Computing the band over ${samples} samples…`;
     bandStatus.dataset.state = "busy";
     bandWorker.ask({ kind: "band", params: d.params, railway: d.railway, request }, (msg) => {
+      if (timer) return; // the inputs changed since: a newer request is on its way
       if (msg.error) {
         bandStatus.textContent = "Not computed.";
         bandStatus.dataset.state = "error";
@@ -348,7 +349,7 @@ export function setupUncertain(wasm, ctx) {
       }
       lastBand = msg.result;
       drawBand();
-      bandStatus.textContent = `Band of ${samples} samples ready (seed ${seed}).`;
+      bandStatus.textContent = `Band of ${request.samples} samples ready (seed ${request.seed}).`;
       bandStatus.dataset.state = "done";
     });
   }
