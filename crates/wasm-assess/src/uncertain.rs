@@ -6,10 +6,11 @@
 //! ([`draw_uncertainty_band`], [`draw_simulation`]: plotting only). The physics is the
 //! engine's (`assess::uncertainty`, `model::simulation`).
 
+use groundvib_engine::criteria::Criterion;
 use groundvib_engine::format::sig4;
 use groundvib_engine::simulation::{chi2_band, realisation_seed, Simulation};
 use groundvib_engine::spectrum::F_MAX_HZ;
-use groundvib_engine::uncertainty::{elasticities, percentile_band, Vary};
+use groundvib_engine::uncertainty::{elasticities, percentile_band, Percentiles, Vary};
 use groundvib_engine::{Convention, Error, FrequencyGrid, Method, Model, Quantity};
 use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
@@ -153,20 +154,25 @@ struct BandRequest {
     band: [f64; 2],
     /// Log-spaced frequencies over the band.
     points: usize,
+    /// Criterion ids whose margins get percentiles (none by default).
+    #[serde(default)]
+    criteria: Vec<String>,
 }
 
 /// The percentile band of the prediction (engine `assess::uncertainty::percentile_band`, as
 /// `groundvib psd --vary … --samples N --seed S`) at `params` (and `railway`; `null`: road)
 /// for `request = {vary: [{key, lo, hi, log}], samples, seed, quantity, spectrum, band: [lo,
-/// hi], points}`: each varied parameter uniform (or log-uniform) over `lo..hi`, `samples`
-/// Latin-hypercube sets, `points` log-spaced frequencies over the band. Returns
-/// `{frequency_hz, p10, p50, p90, mean, curve, unit, quantity, rms: {p10, p50, p90, mean},
-/// samples, seed}` (`curve`: the PSD at `params` itself).
+/// hi], points, criteria?: [id]}`: each varied parameter uniform (or log-uniform) over
+/// `lo..hi`, `samples` Latin-hypercube sets, `points` log-spaced frequencies over the band.
+/// Returns `{frequency_hz, p10, p50, p90, mean, curve, unit, quantity, rms: {p10, p50, p90,
+/// mean}, vdb: {…}, margins: [{id, label, p10, p50, p90, mean}], samples, seed}` (`curve`: the
+/// PSD at `params` itself; `rms` of the quantity and `vdb`, the overall velocity level re
+/// 1 µin/s, over the band; `margins` in dB, positive = exceeded, one per criterion asked for).
 ///
 /// # Errors
 /// A JS `Error` naming the key: `vary.<key>` (unknown key, `lo > hi`, an end outside the
 /// parameter's allowed range, a log range that is not positive), `samples`, a parameter,
-/// `railway.<field>`, `band`, `points`, `request`.
+/// `railway.<field>`, `band`, `points`, `criteria` (an unknown id), `request`.
 #[wasm_bindgen]
 pub fn uncertainty_band(
     params: JsValue,
@@ -189,6 +195,18 @@ pub fn uncertainty_band(
             format!("{} points: expected 2 to 4000", req.points),
         )));
     }
+    let criteria: Vec<&'static Criterion> = req
+        .criteria
+        .iter()
+        .map(|id| {
+            Criterion::by_id(id).ok_or_else(|| {
+                to_js_error(option_error(
+                    "criteria",
+                    format!("unknown criterion “{id}”"),
+                ))
+            })
+        })
+        .collect::<Result<_, _>>()?;
     let grid = FrequencyGrid::log_spaced(lo, hi, req.points).map_err(to_js_error)?;
     let b = percentile_band(
         &p,
@@ -199,7 +217,7 @@ pub fn uncertainty_band(
         &grid,
         req.quantity,
         req.spectrum,
-        &[],
+        &criteria,
     )
     .map_err(to_js_error)?;
     let model = match &rail {
@@ -217,13 +235,20 @@ pub fn uncertainty_band(
         curve: Vec<f64>,
         unit: String,
         quantity: Quantity,
-        rms: groundvib_engine::uncertainty::Percentiles,
+        rms: Percentiles,
+        vdb: Percentiles,
+        margins: Vec<MarginJs>,
         samples: usize,
         seed: u64,
     }
-    let col = |g: fn(&groundvib_engine::uncertainty::Percentiles) -> f64| {
-        b.psd.iter().map(g).collect::<Vec<f64>>()
-    };
+    #[derive(Serialize)]
+    struct MarginJs {
+        id: &'static str,
+        label: &'static str,
+        #[serde(flatten)]
+        percentiles: Percentiles,
+    }
+    let col = |g: fn(&Percentiles) -> f64| b.psd.iter().map(g).collect::<Vec<f64>>();
     Ok(convert::to_js(&Out {
         p10: col(|x| x.p10),
         p50: col(|x| x.p50),
@@ -234,6 +259,16 @@ pub fn uncertainty_band(
         unit: b.unit.clone(),
         quantity: req.quantity,
         rms: b.rms,
+        vdb: b.vdb,
+        margins: criteria
+            .iter()
+            .zip(&b.margins)
+            .map(|(c, (_, m))| MarginJs {
+                id: c.id,
+                label: c.label,
+                percentiles: *m,
+            })
+            .collect(),
         samples: req.samples,
         seed: req.seed,
     }))

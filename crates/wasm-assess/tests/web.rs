@@ -191,6 +191,70 @@ fn uncertainty_binding_answers_and_names_bad_ranges() {
     for (x, c) in p50.iter().zip(curve.iter()) {
         assert!((x.as_f64().unwrap() / c.as_f64().unwrap() - 1.0).abs() < 1e-12);
     }
+    // the band RMS, the VdB and the criteria margins' percentiles: those of the engine for the
+    // same request; an unknown criterion is named
+    {
+        use groundvib_engine::criteria::Criterion;
+        use groundvib_engine::uncertainty::{percentile_band, Vary};
+        use groundvib_engine::{Convention, FrequencyGrid, Params, Quantity};
+        let req = band_request(
+            obj(&[
+                ("key", "damping".into()),
+                ("lo", 0.03.into()),
+                ("hi", 0.08.into()),
+            ]),
+            8.0,
+        );
+        js_sys::Reflect::set(
+            &req,
+            &"criteria".into(),
+            &js_sys::Array::of1(&"vc-e".into()),
+        )
+        .unwrap();
+        let b = uncertainty_band(obj(&[]), JsValue::NULL, req.clone()).unwrap();
+        let grid = FrequencyGrid::log_spaced(0.5, 100.0, 12).unwrap();
+        let want = percentile_band(
+            &Params::paper(),
+            None,
+            &[Vary::parse("damping=0.03..0.08").unwrap()],
+            8,
+            3,
+            &grid,
+            Quantity::Velocity,
+            Convention::OneSidedHz,
+            &[Criterion::by_id("vc-e").unwrap()],
+        )
+        .unwrap();
+        let close = |a: f64, b: f64| (a / b - 1.0).abs() < 1e-12;
+        for (k, p) in [("rms", want.rms), ("vdb", want.vdb)] {
+            let got = get(&b, k);
+            assert!(
+                close(num(&got, "p10"), p.p10)
+                    && close(num(&got, "p50"), p.p50)
+                    && close(num(&got, "p90"), p.p90),
+                "{k}"
+            );
+        }
+        let margins = js_sys::Array::from(&get(&b, "margins"));
+        assert_eq!(margins.length(), 1);
+        let m = margins.get(0);
+        assert_eq!(get(&m, "id").as_string().as_deref(), Some("vc-e"));
+        assert!(get(&m, "label").as_string().unwrap().starts_with("VC-E"));
+        let p = want.margins[0].1;
+        assert!(
+            close(num(&m, "p50"), p.p50)
+                && num(&m, "p10") <= num(&m, "p50")
+                && num(&m, "p50") <= num(&m, "p90")
+        );
+        js_sys::Reflect::set(
+            &req,
+            &"criteria".into(),
+            &js_sys::Array::of1(&"nope".into()),
+        )
+        .unwrap();
+        let e = uncertainty_band(obj(&[]), JsValue::NULL, req).unwrap_err();
+        assert_eq!(error_key(&e).as_deref(), Some("criteria"));
+    }
     // bad ranges name the key, never panic
     for (vary, key) in [
         (
