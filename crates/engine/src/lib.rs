@@ -49,7 +49,7 @@ pub mod tolerances;
 // The stages and tools at their old paths (`groundvib_engine::road`, …): the public API keeps
 // working whichever path a caller uses.
 #[doc(no_inline)]
-pub use assess::{bands, criteria, report, solve, stats, synthesis, uncertainty};
+pub use assess::{bands, criteria, peaks, report, solve, stats, synthesis, uncertainty};
 #[doc(no_inline)]
 pub use measured::{analysis, fit, site, source, table};
 #[doc(no_inline)]

@@ -129,3 +129,12 @@ pub const TEST_SIM_RING_REL: f64 = 2e-3;
 /// truncation error is `O(h²)` (1e-4 relative) and the band quadrature's noise, at
 /// [`BAND_REL_TOL`], adds at most `BAND_REL_TOL/h` = 1e-5.
 pub const ELASTICITY_LOG_STEP: f64 = 1e-2;
+
+/// Counted up-crossings and maxima of a long synthesised record against the predicted rates
+/// (`crates/engine/src/assess/peaks.rs`): within this many standard errors `√N` of a Poisson
+/// count of the expected number `N`.
+pub const TEST_COUNT_STANDARD_ERRORS: f64 = 4.0;
+/// The peak-height density of Cartwright & Longuet-Higgins integrated by Simpson's rule
+/// against 1, and near `α = 1` against Rayleigh's (absolute; the error function's fit is good
+/// to about 1e-7).
+pub const TEST_PEAK_DENSITY_ABS: f64 = 1e-6;

@@ -100,30 +100,43 @@ pub fn from_curve(
     n: usize,
     seed: u64,
 ) -> Result<Record, Error> {
+    synthesize(curve_psd(curve), sample_rate_hz, n, seed)
+}
+
+/// The one-sided PSD per Hz that [`from_curve`] synthesises from `curve`: the curve converted
+/// to one-sided per Hz, interpolated log-log between its samples (linearly where a sample is
+/// zero) and zero outside them.
+///
+/// ```
+/// use groundvib_engine::spectrum::{Convention, Curve, Quantity};
+/// use groundvib_engine::synthesis::curve_psd;
+/// let c = Curve { frequency_hz: vec![1.0, 4.0], psd: vec![4.0, 1.0], unit: String::new(),
+///     quantity: Quantity::Velocity, convention: Convention::OneSidedHz,
+///     evaluations: vec![], converged: true, cell_averaged: false };
+/// let g = curve_psd(&c);
+/// assert!((g(2.0) - 2.0).abs() < 1e-12); // a power law f⁻¹ between the samples
+/// assert_eq!(g(5.0), 0.0);
+/// ```
+pub fn curve_psd(curve: &crate::Curve) -> impl Fn(f64) -> f64 + '_ {
     let to_one_sided = crate::Convention::OneSidedHz.factor() / curve.convention.factor();
     let f = &curve.frequency_hz;
     let g = &curve.psd;
-    synthesize(
-        |x| {
-            let (Some(&lo), Some(&hi)) = (f.first(), f.last()) else {
-                return 0.0;
-            };
-            if !(x >= lo && x <= hi) || f.len() < 2 {
-                return 0.0;
-            }
-            let j = f.partition_point(|&v| v < x).clamp(1, f.len() - 1);
-            let (f1, f2, g1, g2) = (f[j - 1], f[j], g[j - 1], g[j]);
-            let v = if g1 > 0.0 && g2 > 0.0 {
-                g1 * (g2 / g1).powf((x / f1).ln() / (f2 / f1).ln())
-            } else {
-                g1 + (g2 - g1) * (x - f1) / (f2 - f1)
-            };
-            v * to_one_sided
-        },
-        sample_rate_hz,
-        n,
-        seed,
-    )
+    move |x| {
+        let (Some(&lo), Some(&hi)) = (f.first(), f.last()) else {
+            return 0.0;
+        };
+        if !(x >= lo && x <= hi) || f.len() < 2 {
+            return 0.0;
+        }
+        let j = f.partition_point(|&v| v < x).clamp(1, f.len() - 1);
+        let (f1, f2, g1, g2) = (f[j - 1], f[j], g[j - 1], g[j]);
+        let v = if g1 > 0.0 && g2 > 0.0 {
+            g1 * (g2 / g1).powf((x / f1).ln() / (f2 / f1).ln())
+        } else {
+            g1 + (g2 - g1) * (x - f1) / (f2 - f1)
+        };
+        v * to_one_sided
+    }
 }
 
 /// A mono 32-bit float WAV file of `record`, normalised so that the largest magnitude is 0.5
