@@ -65,11 +65,26 @@ serve(ready, {
     const r = drawn(size, (c) => teach.draw_distance(c));
     return withTransfer({ info: r.out, bitmap: r.bitmap }, [r.bitmap]);
   },
-  /** A random record of the state's curve: its plot, its summary and its Welch PSD. */
-  synthesize({ state, seed, duration, rate, size }) {
+  /**
+   * A random record of the state's curve: its plot, its summary and its Welch PSD; with
+   * `peaksSize`, also its maxima and up-crossings beside the predictions and the histogram of
+   * its peak heights (`peaks`: {info, bitmap} or {error}).
+   */
+  synthesize({ state, seed, duration, rate, size, peaksSize }) {
     setState(state);
     const r = drawn(size, (c) => teach.synthesize(seed, duration, rate, c));
-    return withTransfer({ info: r.out, bitmap: r.bitmap, welch: teach.record_welch() }, [r.bitmap]);
+    const out = { info: r.out, bitmap: r.bitmap, welch: teach.record_welch() };
+    const transfer = [r.bitmap];
+    if (peaksSize) {
+      try {
+        const p = drawn(peaksSize, (c) => teach.draw_peaks(c));
+        out.peaks = { info: p.out, bitmap: p.bitmap };
+        transfer.push(p.bitmap);
+      } catch (e) {
+        out.peaks = failure(e);
+      }
+    }
+    return withTransfer(out, transfer);
   },
   csv() {
     return teach ? teach.record_csv() : null;

@@ -318,6 +318,8 @@ export function setupTeach(wasm, ctx) {
   const synthOverlay = $("synth-overlay");
   const csvButton = $("synth-csv");
   const wavButton = $("synth-wav");
+  const peaksCanvas = $("synth-peaks");
+  const peaksTable = $("synth-peaks-table");
   let lastSynth = null;
   // The record's inputs: number boxes whose committed values Generate uses.
   const synth = {};
@@ -358,15 +360,17 @@ export function setupTeach(wasm, ctx) {
       return;
     }
     const size = sizeOf(synthCanvas) || [synthCanvas.width || 300, synthCanvas.height || 150];
+    const peaksSize = sizeOf(peaksCanvas) || [peaksCanvas.width || 300, peaksCanvas.height || 150];
     performance.mark("synth-start");
     let r;
     try {
-      r = await action(teachWorker().call("synthesize", { state, seed, duration, rate, size }));
+      r = await action(teachWorker().call("synthesize", { state, seed, duration, rate, size, peaksSize }));
     } catch (e) {
       show(synthError, ctx.words.plain(e));
       return;
     }
     blit(synthCanvas, r.bitmap);
+    showPeaks(r.peaks);
     performance.measure("synth", "synth-start");
     show(synthError, null);
     const info = r.info;
@@ -385,6 +389,47 @@ export function setupTeach(wasm, ctx) {
     $("synth-wav-note").textContent = "";
     redraw();
   });
+  /** The record's maxima and up-crossings beside the predictions: the table and the histogram. */
+  function showPeaks(p) {
+    const body = peaksTable.tBodies[0];
+    if (!p || p.error) {
+      const row = document.createElement("tr");
+      row.append(Object.assign(document.createElement("td"), { colSpan: 3, textContent: `Not counted: ${p ? p.error : "no answer"}` }));
+      body.replaceChildren(row);
+      return;
+    }
+    blit(peaksCanvas, p.bitmap);
+    const { counted: c, predicted: q, unit: u } = p.info;
+    const unit = prettyUnit(u);
+    const step = `samples ${fmt(1 / p.info.sample_rate_hz)} s apart`;
+    const pm = (x, sd) => (x == null ? "— (the record is too short)" : `${fmt(x)} ± ${fmt(sd)} ${unit} (Davenport)`);
+    const rows = [
+      ["upcrossing", "Up-crossings of zero per second (Hz)", `${fmt(c.upcrossing_rate_hz)} (${c.upcrossings} in ${fmt(p.info.duration_s)} s)`, c.upcrossing_rate_hz,
+        `${fmt(q.upcrossing_rate_hz)} (Rice, ν0 = √(m2/m0)/2π); ${fmt(q.sampled_upcrossing_rate_hz)} in ${step}`, q.upcrossing_rate_hz, q.sampled_upcrossing_rate_hz],
+      ["maxima", "Maxima per second (Hz)", `${fmt(c.maxima_rate_hz)} (${c.maxima} in ${fmt(p.info.duration_s)} s)`, c.maxima_rate_hz,
+        `${fmt(q.maxima_rate_hz)} (Rice, √(m4/m2)/2π); ${fmt(q.sampled_maxima_rate_hz)} in ${step}`, q.maxima_rate_hz, q.sampled_maxima_rate_hz],
+      ["rms", `RMS (${unit})`, fmt(c.rms), c.rms, `${fmt(q.rms)} (√m0)`, q.rms, q.rms],
+      ["largest", `Largest value (${unit})`, fmt(c.largest), c.largest, pm(q.expected_max, q.expected_max_sd), q.expected_max, q.expected_max_sd],
+      ["largest-abs", `Largest |value| (${unit})`, fmt(c.largest_abs), c.largest_abs, pm(q.expected_abs_max, q.expected_abs_max_sd), q.expected_abs_max, q.expected_abs_max_sd],
+    ];
+    body.replaceChildren(
+      ...rows.map(([key, label, counted, cv, predicted, pv, extra]) => {
+        const tr = document.createElement("tr");
+        tr.dataset.key = key;
+        tr.append(Object.assign(document.createElement("th"), { scope: "row", textContent: label }));
+        const a = Object.assign(document.createElement("td"), { className: "num", textContent: counted });
+        a.dataset.value = String(cv);
+        const b = Object.assign(document.createElement("td"), { className: "num", textContent: predicted });
+        b.dataset.value = String(pv);
+        b.dataset.extra = String(extra);
+        tr.append(a, b);
+        return tr;
+      }),
+    );
+    peaksTable.dataset.duration = String(p.info.duration_s);
+    peaksTable.dataset.alpha = String(q.irregularity_factor);
+    peaksCanvas.setAttribute("aria-label", p.info.aria);
+  }
   synthOverlay.addEventListener("change", () => {
     explorer.set_record_overlay(synthOverlay.checked);
     redraw();

@@ -211,6 +211,40 @@ fn records_are_synthesised_and_exported() {
     }
 }
 
+#[wasm_bindgen_test]
+fn a_record_counts_its_maxima_beside_the_predictions() {
+    let mut ex = Explorer::new(canvas());
+    let mut t = teach_after(&mut ex, obj(&[]), JsValue::UNDEFINED);
+    assert!(t.draw_peaks(off()).is_err(), "no record yet");
+    t.synthesize(5.0, 120.0, 256.0, off()).unwrap();
+    let p = t.draw_peaks(off()).unwrap();
+    let (c, q) = (get(&p, "counted"), get(&p, "predicted"));
+    let duration = num(&p, "duration_s");
+    assert!((duration - 120.0).abs() < 1e-9);
+    // counts within 4 Poisson standard errors of the rates expected in the samples
+    for (counted, expected) in [
+        ("upcrossing_rate_hz", "sampled_upcrossing_rate_hz"),
+        ("maxima_rate_hz", "sampled_maxima_rate_hz"),
+    ] {
+        let n = num(&q, expected) * duration;
+        let k = (num(&c, counted) * duration - n).abs() / n.sqrt();
+        assert!(k < 4.0, "{counted}: {k} standard errors");
+    }
+    assert!(num(&q, "irregularity_factor") > 0.0 && num(&q, "irregularity_factor") <= 1.0);
+    assert!(num(&q, "expected_max") > num(&q, "rms"));
+    // the histogram is a density: its area is 1
+    let bins = js_sys::Array::from(&get(&p, "bins"));
+    let area: f64 = bins
+        .iter()
+        .map(|b| {
+            let v = f64s(&b);
+            (v[1] - v[0]) * v[2]
+        })
+        .sum();
+    assert!((area - 1.0).abs() < 1e-9, "area {area}");
+    assert!(get(&p, "aria").as_string().unwrap().contains("Histogram"));
+}
+
 fn strings(v: &JsValue) -> Vec<String> {
     js_sys::Array::from(v)
         .iter()
