@@ -69,6 +69,7 @@ function start(wasm) {
       receivers: [],
       axles: limits.axles_default,
       vary: null,
+      sim: null,
     },
     initial: {
       params: restored.params,
@@ -80,6 +81,7 @@ function start(wasm) {
       pick: restored.pick,
       axles: restored.axles,
       vary: restored.vary,
+      sim: restored.sim || null,
     },
     validate: bindingChecks(wasm),
   });
@@ -146,7 +148,7 @@ function start(wasm) {
   setupSummary({ explorer, model, canvas, duration: decide.duration, words });
   const uncertain = setupUncertain(wasm, { model, words, specs, vary: model.get().vary });
   backend.addLayer(uncertain.draw);
-  setupSimulate(wasm, { model, words });
+  setupSimulate(wasm, { model, words, limits });
   if (embed) {
     document.body.classList.add("embed");
     for (const el of document.querySelectorAll("header, footer, main > section, .workbench > section:not(.plot):not(.controls)")) el.hidden = true;
@@ -167,6 +169,7 @@ function start(wasm) {
         pick: read.pick === undefined ? limits.picked_hz.default : read.pick,
         axles: read.axles === undefined ? limits.axles_default : read.axles,
         vary: read.vary || null,
+        sim: read.sim || null,
         pins: [],
       },
       { source: LINK },

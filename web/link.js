@@ -28,6 +28,7 @@ export function setupLink({ model, keys, defaults, railDefaults, limits, onPaste
         pick: s.pick,
         axles: s.axles,
         vary: s.vary,
+        sim: s.sim,
         pins: s.pins.map((p) => p.params),
         pinRails: s.pins.map((p) => p.railway),
         mode: shown.state.mode,
@@ -44,7 +45,7 @@ export function setupLink({ model, keys, defaults, railDefaults, limits, onPaste
     history.replaceState(history.state, "", `${location.pathname}${location.search}${want}`);
   }
   model.onChange(({ changed }) => {
-    if (changed.has("shown") || changed.has("pick") || changed.has("axles") || changed.has("vary")) write();
+    if (changed.has("shown") || changed.has("pick") || changed.has("axles") || changed.has("vary") || changed.has("sim")) write();
   });
   window.addEventListener("hashchange", () => {
     if (location.hash === written) return;

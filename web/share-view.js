@@ -103,6 +103,7 @@ export function setupShare({ wasm, model, explorer, canvas, link, specs, words, 
       receivers: [...s.receivers],
       traffic: trafficView(state.params, s.axles),
       vary: s.vary && s.vary.rows.length ? s.vary : undefined,
+      simulation: s.sim || undefined,
     };
   }
 

@@ -85,8 +85,9 @@ export function paramsJson(params, specs, view = null) {
 
 /** The fields of a file's "view", in the order they are written. */
 import { varyFromView } from "./vary-link.js";
+import { simFromView } from "./sim-link.js";
 
-export const VIEW_FIELDS = ["mode", "railway", "quantity", "spectrum", "scale", "picked_hz", "pins", "receivers", "traffic", "vary"];
+export const VIEW_FIELDS = ["mode", "railway", "quantity", "spectrum", "scale", "picked_hz", "pins", "receivers", "traffic", "vary", "simulation"];
 
 const kind = (x) => (x === null ? "null" : Array.isArray(x) ? "an array" : typeof x);
 
@@ -183,6 +184,8 @@ export function readView(view, ctx) {
   if (axles !== undefined) out.axles = axles;
   // The uncertainty panel's ranges (web/vary-link.js), read in the link's form.
   out.vary = view.vary === undefined ? null : varyFromView(view.vary, new Set(Object.keys(defaults)));
+  // The simulation's settings (web/sim-link.js).
+  out.sim = view.simulation === undefined || !limits.simulation ? null : simFromView(view.simulation, limits);
   return out;
 }
 

@@ -17,6 +17,8 @@
 //   tph=<trains per hour>, wheelset=<m_w/m1>   the railway's fields (written in rail mode only)
 //   vary=<key>:<lo>:<hi>[:log],..., samples=<N>, seed=<S>   the uncertainty panel's ranges
 //                          (web/vary-link.js)
+//   sim=<L>:<F>:<N>        the simulation's road length, top frequency and realisations
+//                          (web/sim-link.js)
 //   axles=<n>              axles per vehicle of the counted traffic (a whole number, 1 to
 //                          limits.axles_max; the flow is v·3600/(u0·axles), web/traffic.js)
 // Only what differs from the defaults is written, so the default state has no fragment.
@@ -26,6 +28,7 @@
 // binding's limits() (the `limits` argument below).
 
 import { readVary, varyParts, VARY_NAMES } from "./vary-link.js";
+import { readSim, simParts, SIM_NAMES } from "./sim-link.js";
 
 export const MAX_FRAGMENT = 4096;
 export const MAX_ENTRIES = 64;
@@ -119,6 +122,7 @@ export function encodeState(state, keys, defaults, railDefaults, limits) {
   if (state.pick !== undefined && state.pick !== limits.picked_hz.default) parts.push(`f=${numberString(state.pick)}`);
   if (state.axles !== undefined && limits.axles_default !== undefined && state.axles !== limits.axles_default) parts.push(`axles=${numberString(state.axles)}`);
   parts.push(...varyParts(state.vary));
+  if (limits.simulation) parts.push(...simParts(state.sim, limits));
   (state.pins || []).forEach((p, i) => {
     parts.push(`pin=${pinText(p, keys, defaults, (state.pinRails || [])[i], railDefaults)}`);
   });
@@ -190,6 +194,8 @@ export function decodeState(hash, keys, validate, validateRail, limits, describe
       else out.bad.push(`${label}: axles per vehicle must be a whole number from 1 to ${limits.axles_max}`);
     } else if (VARY_NAMES.includes(name)) {
       readVary(out, name, value, label, known);
+    } else if (SIM_NAMES.includes(name) && limits.simulation) {
+      readSim(out, value, label, limits);
     } else if (name === "mode") {
       if (MODES.includes(value)) out.mode = value;
       else out.bad.push(`${label}: mode is one of ${MODES.join(", ")}`);

@@ -144,6 +144,7 @@ export function setupUncertain(wasm, ctx) {
   const bandStatus = $("band-status");
   const bandError = $("band-error");
   const canvas = $("band-plot");
+  const bandHint = $("band-hint");
   const start = ctx.vary || { rows: [], samples: 64, seed: 1 };
   let rows = start.rows.map((r) => ({ ...r }));
   let samples = start.samples;
@@ -315,6 +316,10 @@ export function setupUncertain(wasm, ctx) {
     if (rows.length === 0) {
       bandStatus.textContent = "Add a parameter's range for a percentile band.";
       lastBand = null;
+      // nothing to draw: an empty box that says what would be in it
+      canvas.getContext("2d").clearRect(0, 0, canvas.width, canvas.height);
+      canvas.setAttribute("aria-label", "Percentile band (none: add a range above to see the band)");
+      bandHint.hidden = false;
       return;
     }
     const request = {
@@ -357,6 +362,7 @@ export function setupUncertain(wasm, ctx) {
     try {
       const aria = wasm.draw_uncertainty_band(canvas, lastBand, window.devicePixelRatio || 1);
       canvas.setAttribute("aria-label", aria);
+      bandHint.hidden = true;
     } catch (e) {
       bandStatus.textContent = `Not drawn: ${words.plain(e)}`;
     }

@@ -5,6 +5,7 @@
 //! modules) checks them.
 
 use groundvib_engine::analysis::DEFAULT_SEGMENT;
+use groundvib_engine::simulation::{SIM_LENGTH_RANGE_M, SIM_MAX_REALISATIONS};
 use groundvib_engine::spectrum::{F_MAX_HZ, F_MIN_HZ, MAX_POINTS};
 use groundvib_engine::{Convention, Quantity};
 use groundvib_wasm_shared::convert::to_js;
@@ -43,6 +44,25 @@ struct Synth {
     max_samples: usize,
 }
 
+/// The page's "Simulate traffic" settings: the ring's length, the top frequency and the
+/// number of realisations, each with its range and default.
+#[derive(Serialize)]
+struct Simulation {
+    length_m: Range,
+    f_max_hz: Range,
+    realisations: Range,
+}
+
+/// The default ring of the page's simulation, m (as `groundvib simulate --length 1024`).
+pub const SIM_DEFAULT_LENGTH_M: f64 = 1024.0;
+/// The page's simulation: the range of its top frequency, Hz (the engine refuses more than
+/// `SIM_MAX_FREQUENCIES` resolved frequencies `v/L` apart, and says so), and its default.
+pub const SIM_F_MAX_RANGE_HZ: (f64, f64) = (1.0, 100.0);
+/// The default top frequency of the page's simulation, Hz.
+pub const SIM_DEFAULT_F_MAX_HZ: f64 = 30.0;
+/// The default number of realisations of the page's simulation.
+pub const SIM_DEFAULT_REALISATIONS: usize = 64;
+
 #[derive(Serialize)]
 struct Limits {
     max_pins: usize,
@@ -55,12 +75,14 @@ struct Limits {
     welch_segment: usize,
     synth: Synth,
     chain_stages: [Stage; 5],
+    simulation: Simulation,
 }
 
 /// Every bound and default the page needs: `{max_pins, max_receivers, dpr: {min, max,
 /// default}, axis: {fmin_hz, fmax_hz, points, min_hz, max_hz, max_points}, picked_hz: {min,
 /// max, default} (0 < f <= max), quantities: [...], conventions: [...], welch_segment,
-/// synth: {max_samples}, chain_stages: ["road", "vehicle", "mass", "load", "halfspace"]}`.
+/// synth: {max_samples}, chain_stages: ["road", "vehicle", "mass", "load", "halfspace"],
+/// simulation: {length_m, f_max_hz, realisations} (each {min, max, default})}`.
 #[wasm_bindgen]
 pub fn limits() -> JsValue {
     let o = Options::default();
@@ -92,5 +114,22 @@ pub fn limits() -> JsValue {
             max_samples: MAX_RECORD_SAMPLES,
         },
         chain_stages: Stage::ALL,
+        simulation: Simulation {
+            length_m: Range {
+                min: SIM_LENGTH_RANGE_M.0,
+                max: SIM_LENGTH_RANGE_M.1,
+                default: SIM_DEFAULT_LENGTH_M,
+            },
+            f_max_hz: Range {
+                min: SIM_F_MAX_RANGE_HZ.0,
+                max: SIM_F_MAX_RANGE_HZ.1,
+                default: SIM_DEFAULT_F_MAX_HZ,
+            },
+            realisations: Range {
+                min: 1.0,
+                max: SIM_MAX_REALISATIONS as f64,
+                default: SIM_DEFAULT_REALISATIONS as f64,
+            },
+        },
     })
 }

@@ -2,8 +2,10 @@
 //! every parameter ([`sensitivities`]), the percentile band of the prediction when inputs are
 //! ranges ([`uncertainty_band`]) and realisations of the random traffic process itself
 //! ([`simulate_batch`]). The page calls the computations from a module worker
-//! (`web/uncertain-worker.js`) and draws their answers on the main thread
-//! ([`draw_uncertainty_band`], [`draw_simulation`]: plotting only). The physics is the
+//! (`web/uncertain-worker.js`); the band is drawn on the main thread
+//! ([`draw_uncertainty_band`]), the simulation in the worker on `OffscreenCanvas`es
+//! ([`draw_simulation`]: plotting only, which on the page's thread made tasks of up to
+//! 150 ms). The physics is the
 //! engine's (`assess::uncertainty`, `model::simulation`).
 
 use groundvib_engine::format::sig4;
@@ -13,7 +15,7 @@ use groundvib_engine::uncertainty::{elasticities, percentile_band, Vary};
 use groundvib_engine::{Convention, Error, FrequencyGrid, Method, Model, Quantity};
 use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
-use web_sys::HtmlCanvasElement;
+use web_sys::{HtmlCanvasElement, OffscreenCanvas};
 
 use groundvib_wasm_shared::convert::{
     self, canvas_error, option_error, params_from_js, to_js_error,
@@ -478,16 +480,17 @@ struct SimPlot {
 /// on `record` the ground record at the receiver over one period, on `spectrum` the averaged
 /// periodogram over the analytical curve with the 95 % χ² band (resolved frequencies only).
 /// `sim = {frequency_hz, resolved, theory, average, realisations, unit, quantity, length_m,
-/// period_s, axles, record}`. A canvas given as `null` is not drawn (the page draws each in a
-/// task of its own). Returns the text alternatives `[road, record, spectrum]`.
+/// period_s, axles, record}`. The canvases are `OffscreenCanvas`es (the page's worker draws
+/// and hands back bitmaps); one given as `null` is not drawn (after the first milestone only
+/// the spectrum is). Returns the text alternatives `[road, record, spectrum]`.
 ///
 /// # Errors
 /// A JS `Error`: `simulation` for data that are not one, `canvas`.
 #[wasm_bindgen]
 pub fn draw_simulation(
-    road: Option<HtmlCanvasElement>,
-    record: Option<HtmlCanvasElement>,
-    spectrum: Option<HtmlCanvasElement>,
+    road: Option<OffscreenCanvas>,
+    record: Option<OffscreenCanvas>,
+    spectrum: Option<OffscreenCanvas>,
     sim: JsValue,
     dpr: f64,
 ) -> Result<Vec<String>, JsValue> {

@@ -10,8 +10,8 @@
 
 pub mod bands;
 pub mod criteria;
-pub mod peaks;
 pub mod din4150;
+pub mod peaks;
 pub mod report;
 pub mod solve;
 pub mod stats;

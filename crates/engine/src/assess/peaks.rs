@@ -113,8 +113,7 @@ pub fn erfc(x: f64) -> f64 {
                     + t * (-0.186_288_06
                         + t * (0.278_868_07
                             + t * (-1.135_203_98
-                                + t * (1.488_515_87
-                                    + t * (-0.822_152_23 + t * 0.170_872_77))))))));
+                                + t * (1.488_515_87 + t * (-0.822_152_23 + t * 0.170_872_77))))))));
     let r = t * poly.exp();
     if x >= 0.0 {
         r
@@ -309,7 +308,13 @@ mod tests {
             );
         }
         let gauss = |x: f64| (-x * x / 2.0).exp() / TAU.sqrt();
-        let rayleigh = |x: f64| if x >= 0.0 { x * (-x * x / 2.0).exp() } else { 0.0 };
+        let rayleigh = |x: f64| {
+            if x >= 0.0 {
+                x * (-x * x / 2.0).exp()
+            } else {
+                0.0
+            }
+        };
         for x in [-3.0, -1.0, 0.0, 0.4, 1.0, 2.5, 4.0] {
             assert!((peak_density(x, 1.0) - rayleigh(x)).abs() < 1e-15);
             assert!((peak_density(x, 0.0) - gauss(x)).abs() < 1e-15);
@@ -345,7 +350,13 @@ mod tests {
         let fs = 400.0;
         let n = 1 << 20; // 2621 s
         for (name, lo, hi) in [("broad", 1.0, 20.0), ("narrow", 9.0, 11.0)] {
-            let psd = move |f: f64| if (lo..=hi).contains(&f) { 1e-4 / f } else { 0.0 };
+            let psd = move |f: f64| {
+                if (lo..=hi).contains(&f) {
+                    1e-4 / f
+                } else {
+                    0.0
+                }
+            };
             let rec = synthesize(psd, fs, n, 2024).unwrap();
             let c = count_record(rec.samples(), 1.0 / fs).unwrap();
             let (m, sampled) = synthesis_lines(psd, fs, n);
@@ -359,13 +370,31 @@ mod tests {
                     "{name} {what}: counted {counted}, predicted {expected:.0} ({k:.2} standard errors)"
                 );
             };
-            within(c.zero_upcrossings, s.zero_upcrossing_rate_hz, "up-crossings (Rice)");
+            within(
+                c.zero_upcrossings,
+                s.zero_upcrossing_rate_hz,
+                "up-crossings (Rice)",
+            );
             within(c.maxima.len(), s.maxima_rate_hz, "maxima (Rice)");
-            within(c.zero_upcrossings, sampled.upcrossing_rate_hz, "up-crossings (sampled)");
+            within(
+                c.zero_upcrossings,
+                sampled.upcrossing_rate_hz,
+                "up-crossings (sampled)",
+            );
             within(c.maxima.len(), sampled.maxima_rate_hz, "maxima (sampled)");
-            assert!((c.rms / s.rms - 1.0).abs() < 0.02, "{name}: RMS {} vs {}", c.rms, s.rms);
+            assert!(
+                (c.rms / s.rms - 1.0).abs() < 0.02,
+                "{name}: RMS {} vs {}",
+                c.rms,
+                s.rms
+            );
             // the mean height of a maximum: ∫ x p(x) dx, against the record's maxima
-            let mean_pred = simpson(|e| e * peak_density(e, s.irregularity_factor), -10.0, 10.0, 4000) * s.rms;
+            let mean_pred = simpson(
+                |e| e * peak_density(e, s.irregularity_factor),
+                -10.0,
+                10.0,
+                4000,
+            ) * s.rms;
             let mean_count = c.maxima.iter().sum::<f64>() / c.maxima.len() as f64;
             assert!(
                 (mean_count / mean_pred - 1.0).abs() < 0.02,
