@@ -138,3 +138,6 @@ pub const TEST_COUNT_STANDARD_ERRORS: f64 = 4.0;
 /// against 1, and near `α = 1` against Rayleigh's (absolute; the error function's fit is good
 /// to about 1e-7).
 pub const TEST_PEAK_DENSITY_ABS: f64 = 1e-6;
+/// A long synthesised record's RMS and mean height of a maximum against the predictions
+/// (relative; their sampling errors are well below 1 % for the records of the test).
+pub const TEST_RECORD_STAT_REL: f64 = 0.02;

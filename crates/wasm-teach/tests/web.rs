@@ -228,7 +228,10 @@ fn a_record_counts_its_maxima_beside_the_predictions() {
     ] {
         let n = num(&q, expected) * duration;
         let k = (num(&c, counted) * duration - n).abs() / n.sqrt();
-        assert!(k < 4.0, "{counted}: {k} standard errors");
+        assert!(
+            k < groundvib_engine::tolerances::TEST_COUNT_STANDARD_ERRORS,
+            "{counted}: {k} standard errors"
+        );
     }
     assert!(num(&q, "irregularity_factor") > 0.0 && num(&q, "irregularity_factor") <= 1.0);
     assert!(num(&q, "expected_max") > num(&q, "rms"));

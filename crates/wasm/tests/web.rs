@@ -134,6 +134,18 @@ fn explorer_draws_and_keeps_the_last_good_curve() {
         js_sys::Array::from(&get(&l, "chain_stages")).get(4),
         "halfspace"
     );
+    // the simulation's settings: the engine's ring and realisations, the page's defaults
+    let sim = get(&l, "simulation");
+    assert_eq!(get(&get(&sim, "length_m"), "min").as_f64(), Some(64.0));
+    assert_eq!(
+        get(&get(&sim, "length_m"), "default").as_f64(),
+        Some(1024.0)
+    );
+    assert_eq!(get(&get(&sim, "f_max_hz"), "default").as_f64(), Some(30.0));
+    assert_eq!(
+        get(&get(&sim, "realisations"), "max").as_f64(),
+        Some(4096.0)
+    );
     // The crosshair finds the curve inside the plot area and nothing outside.
     ex.update(obj(&[]), JsValue::UNDEFINED).unwrap();
     let p = ex.probe(400.0);

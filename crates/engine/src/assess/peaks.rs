@@ -253,7 +253,9 @@ mod tests {
     use super::*;
     use crate::stats::TimeStats;
     use crate::synthesis::synthesize;
-    use crate::tolerances::{TEST_COUNT_STANDARD_ERRORS, TEST_PEAK_DENSITY_ABS};
+    use crate::tolerances::{
+        TEST_COUNT_STANDARD_ERRORS, TEST_PEAK_DENSITY_ABS, TEST_RECORD_STAT_REL,
+    };
 
     /// Composite Simpson's rule on `[a, b]` with `n` (even) intervals: independent of the
     /// engine's adaptive quadrature.
@@ -383,7 +385,7 @@ mod tests {
             );
             within(c.maxima.len(), sampled.maxima_rate_hz, "maxima (sampled)");
             assert!(
-                (c.rms / s.rms - 1.0).abs() < 0.02,
+                (c.rms / s.rms - 1.0).abs() < TEST_RECORD_STAT_REL,
                 "{name}: RMS {} vs {}",
                 c.rms,
                 s.rms
@@ -397,7 +399,7 @@ mod tests {
             ) * s.rms;
             let mean_count = c.maxima.iter().sum::<f64>() / c.maxima.len() as f64;
             assert!(
-                (mean_count / mean_pred - 1.0).abs() < 0.02,
+                (mean_count / mean_pred - 1.0).abs() < TEST_RECORD_STAT_REL,
                 "{name}: mean maximum {mean_count} vs {mean_pred}"
             );
             // the largest value near Davenport's expectation (within 4 of his standard deviations)
