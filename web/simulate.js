@@ -10,7 +10,6 @@
 // the analytical curve with the 95 % χ² band on OffscreenCanvases and says the share of the
 // resolved frequencies inside it; the page only shows the bitmaps (no drawing on its thread:
 // it once made tasks of 61–151 ms).
-import { fit } from "./limits.js";
 import { latestWorker } from "./uncertain.js";
 import { blit } from "./worker-rpc.js";
 import { numberBox } from "./commit.js";
@@ -114,9 +113,14 @@ export function setupSimulate(wasm, ctx) {
     run.disabled = true;
     cancel.disabled = false;
     run.setAttribute("aria-busy", "true");
-    const sizes = canvases.map((c) => (fit(c) ? [c.width, c.height] : null));
+    // the boxes' sizes at device resolution (the canvases are sized when their bitmaps come)
+    const dpr = window.devicePixelRatio || 1;
+    const sizes = canvases.map((c) => {
+      const r = c.getBoundingClientRect();
+      return r.width < 2 || r.height < 2 ? null : [Math.round(r.width * dpr), Math.round(r.height * dpr)];
+    });
     const request = { seed: 1, length_m, f_max_hz, quantity: s.quantity, spectrum: s.spectrum };
-    const draw = { milestones: milestones(total), sizes, dpr: window.devicePixelRatio || 1 };
+    const draw = { milestones: milestones(total), sizes, dpr };
     worker.ask({ kind: "simulate", params: { ...s.params }, request, total, batch: BATCH, draw }, (msg) => {
       if (msg.error) {
         status.textContent = `Not simulated: ${words.plain(msg.error)}`;
