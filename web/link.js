@@ -40,6 +40,7 @@ export function setupLink({ model, keys, defaults, railDefaults, limits, onPaste
         pick: s.pick,
         axles: s.axles,
         vary: s.vary,
+        sim: s.sim,
         pins: s.pins.map((p) => p.params),
         pinRails: s.pins.map((p) => p.railway),
         mode: shown.state.mode,
@@ -56,7 +57,7 @@ export function setupLink({ model, keys, defaults, railDefaults, limits, onPaste
     history.replaceState(history.state, "", `${location.pathname}${location.search}${want}`);
   }
   model.onChange(({ changed }) => {
-    if (changed.has("pick") || changed.has("axles") || changed.has("vary")) write();
+    if (changed.has("pick") || changed.has("axles") || changed.has("vary") || changed.has("sim")) write();
     else if (changed.has("shown") && !timer) {
       const wait = lastWrite + LINK_PAUSE_MS - performance.now();
       if (wait <= 0) write();
