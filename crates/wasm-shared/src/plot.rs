@@ -7,7 +7,7 @@ use serde::Serialize;
 
 use crate::canvas::Surface;
 use crate::options::Options;
-use crate::small::{self, Dash, Legend, Line, Small};
+use crate::small::{self, Dash, Fill, Legend, Line, Small};
 
 /// Curve colour: blue of the Okabe–Ito palette (safe for colour-blind readers).
 pub const CURVE: RGBColor = RGBColor(0, 114, 178);
@@ -73,14 +73,25 @@ impl Frame {
         self.y_px.1 - t.clamp(0.0, 1.0) * (self.y_px.1 - self.y_px.0)
     }
 
-    /// The curve value at the frequency under pixel column `x` (log-log interpolation).
-    pub fn probe(&self, curve: &Curve, x: f64) -> Option<ProbeJs> {
+    /// The pixel row of a value as plotted (dB in dB mode, else the PSD), clamped to the
+    /// plot area.
+    pub fn y_px(&self, value: f64) -> f64 {
+        self.y_of(if self.db { to_db(value) } else { value })
+    }
+
+    /// The frequency under pixel column `x`, or `None` outside the plot area.
+    pub fn frequency_at(&self, x: f64) -> Option<f64> {
         let (x0, x1) = self.x_px;
         if !(x >= x0 && x <= x1) {
             return None;
         }
         let (f0, f1) = self.f_range;
-        let f = (f0.ln() + (x - x0) / (x1 - x0) * (f1.ln() - f0.ln())).exp();
+        Some((f0.ln() + (x - x0) / (x1 - x0) * (f1.ln() - f0.ln())).exp())
+    }
+
+    /// The curve value at the frequency under pixel column `x` (log-log interpolation).
+    pub fn probe(&self, curve: &Curve, x: f64) -> Option<ProbeJs> {
+        let f = self.frequency_at(x)?;
         let fr = &curve.frequency_hz;
         let i = fr.partition_point(|&g| g < f).clamp(1, fr.len() - 1);
         let (fa, fb) = (fr[i - 1], fr[i]);
@@ -128,6 +139,12 @@ pub enum Role {
     Receiver,
     /// A random record's Welch PSD.
     Record,
+    /// One stream of a vehicle mix (the model line is then their total).
+    Stream,
+    /// The p10–p90 band of an uncertainty range, shaded behind the curve.
+    Band,
+    /// The p50 of an uncertainty range.
+    Median,
 }
 
 /// The CSS `border-style` of a legend swatch.
@@ -210,6 +227,26 @@ impl LegendEntry {
     }
 }
 
+/// The percentile band of the current curve, shaded behind it: `(frequency Hz, p10, p50,
+/// p90)` in the plot's unit. A stale band (the state changed, a new one is being computed)
+/// is drawn faded.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Band {
+    /// Legend text of the shading.
+    pub label: String,
+    /// Legend text of the p50 line.
+    pub p50_label: String,
+    /// Drawn faded: it belongs to an earlier state.
+    pub stale: bool,
+    /// `(f, p10, p50, p90)`, positive, in frequency order.
+    pub points: Vec<(f64, f64, f64, f64)>,
+}
+
+/// Colour of the percentile band (sky blue of the Okabe–Ito palette).
+pub const BAND: RGBColor = small::SKY;
+/// Opacity of the band's shading, and of a stale band's.
+pub const BAND_ALPHA: (f64, f64) = (0.35, 0.12);
+
 /// Draw `curve` and the `extra` series on `canvas` (whose pixel size the caller has set);
 /// with extra series, a legend names every line (`main_label` for `curve`), inside the plot
 /// in the corner its lines cross least. A curve below the axis range (8 decades under the
@@ -219,6 +256,7 @@ pub fn draw(
     curve: &Curve,
     main_label: &str,
     extra: &[Series],
+    band: Option<&Band>,
     o: &Options,
 ) -> Result<Frame, String> {
     let n = curve.frequency_hz.len();
@@ -235,7 +273,7 @@ pub fn draw(
     let mut s = Small::new("", "Frequency (Hz)", &label, f_range);
     s.dpr = o.dpr;
     s.font_px = 13.0;
-    s.legend = if extra.is_empty() {
+    s.legend = if extra.is_empty() && band.is_none() {
         Legend::None
     } else {
         Legend::Inside
@@ -247,6 +285,10 @@ pub fn draw(
             .iter()
             .copied()
             .chain(extra.iter().flat_map(|s| s.points.iter().map(|p| p.1)))
+            .chain(
+                band.iter()
+                    .flat_map(|b| b.points.iter().flat_map(|p| [p.1, p.3])),
+            )
             .filter(|y| *y > 0.0 && y.is_finite());
         let (mut min, mut max) = (f64::INFINITY, f64::NEG_INFINITY);
         for y in positive {
@@ -268,7 +310,29 @@ pub fn draw(
     } else {
         s.y_floor = 1e-8;
     }
-    // Measurements first (thin), then the model lines on top, the current curve last.
+    // The band under everything, its p50 thin; measurements (thin), then the model lines on
+    // top, the current curve last.
+    if let Some(b) = band {
+        let alpha = if b.stale { BAND_ALPHA.1 } else { BAND_ALPHA.0 };
+        s.fill = Some(Fill {
+            label: b.label.clone(),
+            color: BAND,
+            alpha,
+            lo: b.points.iter().map(|p| (p.0, map(p.1))).collect(),
+            hi: b.points.iter().map(|p| (p.0, map(p.3))).collect(),
+        });
+        s.lines.push(Line {
+            label: b.p50_label.clone(),
+            color: if b.stale {
+                RGBColor(190, 220, 240)
+            } else {
+                BAND
+            },
+            dash: Dash::Solid,
+            width: 1.0,
+            points: b.points.iter().map(|p| (p.0, map(p.2))).collect(),
+        });
+    }
     for series in extra.iter().filter(|x| x.dash == Dash::Solid) {
         s.lines.push(Line {
             label: series.label.clone(),

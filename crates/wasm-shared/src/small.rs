@@ -116,6 +116,21 @@ pub struct Bars {
     pub alpha: f64,
 }
 
+/// A shaded area between two curves `lo` and `hi` (e.g. a percentile band), drawn under
+/// the lines; its legend entry is a shading sample.
+pub struct Fill {
+    /// Legend text.
+    pub label: String,
+    /// Colour.
+    pub color: RGBColor,
+    /// Opacity of the shading (0 to 1).
+    pub alpha: f64,
+    /// The lower edge `(x, y)` in data units, in x order.
+    pub lo: Vec<(f64, f64)>,
+    /// The upper edge `(x, y)` in data units, at the same x as `lo`.
+    pub hi: Vec<(f64, f64)>,
+}
+
 /// Where a plot's legend goes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Legend {
@@ -154,6 +169,8 @@ pub struct Small {
     pub markers: Vec<Marker>,
     /// Bars, drawn under the lines.
     pub bars: Option<Bars>,
+    /// A shaded area, drawn over the bars and under the lines.
+    pub fill: Option<Fill>,
     /// The legend of the lines and bars (drawn when there are at least two).
     pub legend: Legend,
     /// Device pixel ratio (fonts and line widths scale with it).
@@ -183,6 +200,7 @@ impl Small {
             lines: Vec::new(),
             markers: Vec::new(),
             bars: None,
+            fill: None,
             legend: Legend::None,
             dpr: 1.0,
             font_px: MIN_FONT_PX,
@@ -202,6 +220,11 @@ impl Small {
             .iter()
             .flat_map(|l| l.points.iter().map(|p| p.1))
             .chain(self.bars.iter().flat_map(|b| b.bars.iter().map(|x| x.2)))
+            .chain(
+                self.fill
+                    .iter()
+                    .flat_map(|f| f.lo.iter().chain(&f.hi).map(|p| p.1)),
+            )
             .filter(|y| y.is_finite() && (!self.y_log || *y > 0.0));
         let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
         for y in ys {
@@ -1042,11 +1065,12 @@ fn plan_as(s: &Small, mode: Legend, w: f64, h: f64, measure: Measure<'_>) -> Res
     if !title.is_empty() {
         top += gap;
     }
-    // Legend keys: the bars, then the lines.
+    // Legend keys: the bars, the shaded area, then the lines.
     let keys: Vec<&str> = s
         .bars
         .iter()
         .map(|b| b.label.as_str())
+        .chain(s.fill.iter().map(|f| f.label.as_str()))
         .chain(s.lines.iter().map(|l| l.label.as_str()))
         .collect();
     let with_legend = mode != Legend::None && keys.len() > 1;
@@ -1654,6 +1678,30 @@ fn render(root: &Area, s: &Small, p: &Plan) -> Result<(), String> {
             }
         }
     }
+    // the shaded area, its edges clamped to the plot area
+    if let Some(f) = &s.fill {
+        let px = |&(xv, yv): &(f64, f64)| {
+            let ty = p.y.t(yv);
+            let ty = if ty.is_finite() {
+                ty.clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            ipt((
+                plot.x0 + p.x.t(xv).clamp(0.0, 1.0) * plot.w(),
+                plot.y1 - ty * plot.h(),
+            ))
+        };
+        let ring: Vec<(i32, i32)> =
+            f.lo.iter()
+                .map(px)
+                .chain(f.hi.iter().rev().map(px))
+                .collect();
+        if ring.len() >= 3 {
+            root.draw(&Polygon::new(ring, f.color.mix(f.alpha).filled()))
+                .map_err(err)?;
+        }
+    }
     // markers, with a connector up to a label above the plot
     for (m, label) in s.markers.iter().zip(&p.marker_labels) {
         if !(m.x > s.x_range.0 && m.x < s.x_range.1) {
@@ -1781,6 +1829,11 @@ fn render(root: &Area, s: &Small, p: &Plan) -> Result<(), String> {
             .bars
             .iter()
             .map(|b| (b.label.as_str(), b.color, None, b.alpha))
+            .chain(
+                s.fill
+                    .iter()
+                    .map(|f| (f.label.as_str(), f.color, None, f.alpha)),
+            )
             .chain(
                 s.lines
                     .iter()

@@ -241,6 +241,8 @@ pub(crate) enum Part {
     Station,
     /// An extra receiver (`id`: its index).
     Receiver,
+    /// A stream of a vehicle mix (`id`: its index); the main curve is then their sum.
+    Stream,
 }
 
 impl Part {
@@ -251,6 +253,7 @@ impl Part {
             Part::Pin => "pin",
             Part::Station => "station",
             Part::Receiver => "receiver",
+            Part::Stream => "stream",
         }
     }
 }

@@ -30,9 +30,11 @@
 
 #![forbid(unsafe_code)]
 
+mod band;
 mod compute;
 mod decide;
 mod limits;
+mod mix;
 mod pins;
 mod receivers;
 mod uncertain;
@@ -61,6 +63,7 @@ pub use decide::solve_criterion;
 pub use groundvib_wasm_shared::convert::to_js_error as js_error;
 pub use groundvib_wasm_shared::convert::{params_from_js, Failure};
 pub use limits::{limits, DPR_MAX, DPR_MIN, MAX_RECORD_SAMPLES, PICK_DEFAULT_HZ, PICK_MAX_HZ};
+pub use mix::validate_mix;
 pub use pins::MAX_PINS;
 pub use receivers::MAX_RECEIVERS;
 pub use uncertain::{sensitivities, simulate_batch, uncertainty_band};
@@ -276,7 +279,7 @@ enum Mode {
 }
 
 /// The legend entry of the current curve when pins or receivers head the legend.
-fn current_entry(p: &Params) -> LegendEntry {
+pub(crate) fn current_entry(p: &Params) -> LegendEntry {
     LegendEntry::model(
         format!("current: model at a = {} m", sig4(p.values().a)),
         p.values().a,
@@ -302,6 +305,10 @@ pub struct Explorer {
     record: Option<pins::RecordLine>,
     /// Extra receivers' distances, m (`receivers.rs`).
     receivers: Vec<f64>,
+    /// The vehicle mix's streams as given (`mix.rs`; empty: no mix).
+    mix: Vec<groundvib_engine::mix::StreamSpec>,
+    /// The percentile band shaded behind the curve (`band.rs`).
+    band: Option<band::BandLine>,
 }
 
 struct State {
@@ -332,6 +339,8 @@ struct Input {
     options: Options,
     railway: Option<RailwayConfig>,
     model: Model,
+    /// The vehicle mix on these parameters (road mode with streams set).
+    mix: Option<groundvib_engine::mix::Mix>,
 }
 
 impl Input {
@@ -345,6 +354,7 @@ impl Input {
             options,
             railway,
             model,
+            mix: None,
         })
     }
 }
@@ -362,6 +372,8 @@ impl Explorer {
             pin_ids: 0,
             record: None,
             receivers: Vec::new(),
+            mix: Vec::new(),
+            band: None,
         }
     }
 
@@ -404,7 +416,7 @@ impl Explorer {
     /// A JS `Error` naming the bad key (`key` property; `railway.<field>` for the railway's
     /// fields); the previous curve stays drawn.
     pub fn update(&mut self, params: JsValue, options: JsValue) -> Result<JsValue, JsValue> {
-        let input = Input::from_js(&params, &options)?;
+        let input = self.input(&params, &options)?;
         let items = self.items(&input);
         let mut computed = Vec::with_capacity(items.len());
         for item in items {
@@ -425,7 +437,7 @@ impl Explorer {
     /// # Errors
     /// A JS `Error` naming the bad key, as [`Explorer::update`].
     pub fn plan(&self, params: JsValue, options: JsValue) -> Result<JsValue, JsValue> {
-        let input = Input::from_js(&params, &options)?;
+        let input = self.input(&params, &options)?;
         Ok(compute::plan_to_js(&self.items(&input)))
     }
 
@@ -445,7 +457,7 @@ impl Explorer {
         options: JsValue,
         results: js_sys::Array,
     ) -> Result<JsValue, JsValue> {
-        let input = Input::from_js(&params, &options)?;
+        let input = self.input(&params, &options)?;
         let items = self.all_items(&input);
         let mut computed = Vec::new();
         for r in results.iter() {
@@ -466,7 +478,12 @@ impl Explorer {
             let req = item.request().map_err(to_js_error)?;
             computed.push((item.clone(), req.assemble(psd, evaluations, converged)));
         }
-        if !computed.iter().any(|(i, _)| i.part == Part::Main) {
+        let want = if input.mix.is_some() {
+            Part::Stream
+        } else {
+            Part::Main
+        };
+        if !computed.iter().any(|(i, _)| i.part == want) {
             return Err(to_js_error(convert::option_error(
                 "results",
                 "no result for the main curve".into(),
@@ -480,10 +497,18 @@ impl Explorer {
     /// # Errors
     /// A JS `Error` if the canvas cannot be drawn on.
     pub fn redraw(&mut self) -> Result<(), JsValue> {
+        let band = self.state.as_ref().and_then(|s| self.drawn_band(&s.curve));
         if let Some(s) = self.state.as_mut() {
             s.frame = Some(
-                plot::draw(&self.canvas, &s.curve, &s.main_label, &s.extra, &s.options)
-                    .map_err(convert::canvas_error)?,
+                plot::draw(
+                    &self.canvas,
+                    &s.curve,
+                    &s.main_label,
+                    &s.extra,
+                    band.as_ref(),
+                    &s.options,
+                )
+                .map_err(convert::canvas_error)?,
             );
         }
         Ok(())
@@ -503,9 +528,17 @@ impl Explorer {
             .ok_or_else(|| convert::state_error("no curve to draw yet"))?;
         let dpr = groundvib_wasm_shared::limits::check_dpr("dpr", dpr).map_err(to_js_error)?;
         let options = Options { dpr, ..s.options };
-        plot::draw(canvas, &s.curve, &s.main_label, &s.extra, &options)
-            .map(|_| ())
-            .map_err(convert::canvas_error)
+        let band = self.drawn_band(&s.curve);
+        plot::draw(
+            canvas,
+            &s.curve,
+            &s.main_label,
+            &s.extra,
+            band.as_ref(),
+            &options,
+        )
+        .map(|_| ())
+        .map_err(convert::canvas_error)
     }
 
     /// The curve under canvas pixel `x` (device pixels): `{frequency_hz, psd, db, shown, x,
@@ -565,6 +598,15 @@ impl Explorer {
 }
 
 impl Explorer {
+    /// The validated input of a drawing, with the mix on its parameters.
+    fn input(&self, params: &JsValue, options: &JsValue) -> Result<Input, JsValue> {
+        let mut input = Input::from_js(params, options)?;
+        input.mix = self
+            .mix_of(&input.p, input.railway.is_some())
+            .map_err(to_js_error)?;
+        Ok(input)
+    }
+
     /// The items of a drawing: the curve, the stations' and receivers' lines, the pins not
     /// cached for the options.
     fn items(&self, input: &Input) -> Vec<Item> {
@@ -582,7 +624,10 @@ impl Explorer {
 
     fn line_items(&self, input: &Input) -> Vec<Item> {
         let (p, o, r) = (&input.p, &input.options, input.railway);
-        let mut items = vec![Item::new(Part::Main, 0, p, r, o, o.points, None)];
+        let mut items = match &input.mix {
+            Some(mix) => Self::stream_items(mix, o),
+            None => vec![Item::new(Part::Main, 0, p, r, o, o.points, None)],
+        };
         if !self.stations.is_empty() {
             // A quarter of the main curve's points (128 at the default 512), fewer while dragging.
             let points = (o.points / 4).clamp(2, STATION_POINTS);
@@ -615,33 +660,50 @@ impl Explorer {
             options,
             railway,
             model,
+            mix,
         } = input;
         let mut curve = None;
         let mut lines = Vec::new();
+        let mut streams = Vec::new();
         for (item, c) in computed {
             match item.part {
                 Part::Main => curve = Some(c),
                 Part::Pin => self.keep_pin_curve(&item, c),
+                Part::Stream => streams.push((item.id, c)),
                 _ => lines.push((item, c)),
             }
         }
+        streams.sort_by_key(|(id, _)| *id);
+        let streams: Vec<Curve> = streams.into_iter().map(|(_, c)| c).collect();
+        let mut extra = Vec::new();
+        if let Some(m) = &mix {
+            if streams.len() != m.streams().len() {
+                return Err(convert::state_error("a stream of the mix was not computed"));
+            }
+            curve = mix::total_of(&streams);
+            extra = self.stream_lines(m, &streams);
+        }
         let curve = curve.ok_or_else(|| convert::state_error("no main curve"))?;
-        let mut extra = self.overlay(&p, &curve, &options, &lines);
+        extra.extend(self.overlay(&p, &curve, &options, &lines));
         self.what_if_lines(&p, railway.as_ref(), &curve, &options, &mut extra);
         self.receiver_lines(&lines, &mut extra);
         // With measured stations the model's line is named by its distance; beside pins and
         // receivers as the current curve.
-        let legend: Vec<LegendEntry> = if extra.is_empty() {
+        let band = self.drawn_band(&curve);
+        let legend: Vec<LegendEntry> = if extra.is_empty() && band.is_none() {
             Vec::new()
         } else {
             let a = p.values().a;
-            let head = if self.stations.is_empty() {
+            let head = if let Some(m) = &mix {
+                LegendEntry::model(mix::total_label(m.streams().len(), a), a)
+            } else if self.stations.is_empty() {
                 current_entry(&p)
             } else {
                 LegendEntry::model(format!("model at a = {} m", sig4(a)), a)
             };
             std::iter::once(head)
                 .chain(extra.iter().map(LegendEntry::of))
+                .chain(band.iter().flat_map(|b| band::band_entries(b, a)))
                 .collect()
         };
         let mut summary = summarize(&p, &model, &curve, &options);

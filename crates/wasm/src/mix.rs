@@ -1,0 +1,261 @@
+//! A vehicle mix on the main plot (issue 14): several independent Poisson streams at the
+//! common speed, each with its own vehicle, flow and axles (engine [`Mix`]). Each stream is a
+//! curve of the plan (computed in the page's workers like any other line); the plotted model
+//! line is their sum, and each stream is drawn dashed in its own colour under it.
+
+use groundvib_engine::format::sig4;
+use groundvib_engine::mix::{Mix, StreamSpec};
+use groundvib_engine::{Curve, Params};
+use groundvib_wasm_shared::convert::{self, option_error, params_from_js, to_js_error};
+use groundvib_wasm_shared::plot::{self, Role, Series};
+use groundvib_wasm_shared::small::Dash;
+use groundvib_wasm_shared::Options;
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use wasm_bindgen::prelude::*;
+
+use crate::compute::{Item, Part};
+use crate::Explorer;
+
+/// One stream as the page gives it: `{preset, flow_per_hour, axles, label?, values?}` (the
+/// keys of a `groundvib psd --mix` file's streams).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct StreamJs {
+    #[serde(default)]
+    label: Option<String>,
+    #[serde(default)]
+    preset: Option<String>,
+    #[serde(default)]
+    values: BTreeMap<String, f64>,
+    flow_per_hour: f64,
+    axles: f64,
+}
+
+impl From<StreamJs> for StreamSpec {
+    fn from(s: StreamJs) -> Self {
+        StreamSpec {
+            label: s.label,
+            preset: s.preset,
+            values: s.values.into_iter().collect(),
+            flow_per_hour: s.flow_per_hour,
+            axles: s.axles,
+        }
+    }
+}
+
+/// A validated stream for the page: its label, axle spacing and complete parameters.
+#[derive(Serialize)]
+struct StreamOut<'a> {
+    label: &'a str,
+    u0: f64,
+    flow_per_hour: f64,
+    axles: f64,
+    params: &'a groundvib_engine::RawParams,
+}
+
+/// Read a list of streams from JS (`null`/`undefined`: none).
+///
+/// # Errors
+/// A JS `Error` (key `streams`) for a value that is not a list of stream objects.
+fn specs_from_js(streams: &JsValue) -> Result<Vec<StreamSpec>, JsValue> {
+    if streams.is_null() || streams.is_undefined() {
+        return Ok(Vec::new());
+    }
+    let list: Vec<StreamJs> = serde_wasm_bindgen::from_value(streams.clone()).map_err(|e| {
+        to_js_error(option_error(
+            "streams",
+            format!("expected a list of {{preset, flow_per_hour, axles}}: {e}"),
+        ))
+    })?;
+    Ok(list.into_iter().map(StreamSpec::from).collect())
+}
+
+/// Validate a vehicle mix `streams` (`[{preset, flow_per_hour, axles, label?, values?}]`,
+/// as in a `groundvib psd --mix` file) on the parameters `params` (the common road, soil,
+/// speed and receiver). Returns `[{label, u0, flow_per_hour, axles, params}]`, one per
+/// stream (`u0 = v·3600/(flow·axles)`).
+///
+/// # Errors
+/// A JS `Error` whose `key` names the stream and the field (`streams[1].flow_per_hour`,
+/// `streams[0].preset`, `streams[2].u0`, …; `streams` for an empty or too long list), its
+/// message the value and the allowed range: the engine's own checks of a mix.
+#[wasm_bindgen]
+pub fn validate_mix(params: JsValue, streams: JsValue) -> Result<JsValue, JsValue> {
+    let p = params_from_js(&params)?;
+    let specs = specs_from_js(&streams)?;
+    let mix = Mix::new(&p, &specs).map_err(to_js_error)?;
+    let out: Vec<StreamOut<'_>> = mix
+        .streams()
+        .iter()
+        .zip(&specs)
+        .map(|(s, spec)| StreamOut {
+            label: &s.label,
+            u0: s.params.values().u0,
+            flow_per_hour: spec.flow_per_hour,
+            axles: spec.axles,
+            params: s.params.values(),
+        })
+        .collect();
+    Ok(convert::to_js(&out))
+}
+
+/// The total of the streams' curves (all on one grid): the PSDs and the evaluation counts
+/// added in stream order, converged when every stream is (as the engine's `Mix::curves`).
+/// `None` without streams.
+pub(crate) fn total_of(parts: &[Curve]) -> Option<Curve> {
+    let (first, rest) = parts.split_first()?;
+    let mut total = first.clone();
+    for c in rest {
+        for (t, y) in total.psd.iter_mut().zip(&c.psd) {
+            *t += y;
+        }
+        for (t, e) in total.evaluations.iter_mut().zip(&c.evaluations) {
+            *t += e;
+        }
+        total.converged &= c.converged;
+    }
+    Some(total)
+}
+
+/// The legend text of stream `i`.
+fn stream_label(i: usize, spec: &StreamSpec, p: &Params) -> String {
+    let name = spec
+        .label
+        .clone()
+        .or_else(|| spec.preset.clone())
+        .unwrap_or_else(|| "custom".into());
+    format!(
+        "stream {}: {name}, {} veh/h × {} axles (u0 = {} m)",
+        i + 1,
+        sig4(spec.flow_per_hour),
+        sig4(spec.axles),
+        sig4(p.values().u0)
+    )
+}
+
+/// The legend text of the total of a mix.
+pub(crate) fn total_label(streams: usize, a: f64) -> String {
+    format!("total of {streams} streams at a = {} m", sig4(a))
+}
+
+#[wasm_bindgen]
+impl Explorer {
+    /// Set a vehicle mix for the next drawings (road mode only): `streams` as for
+    /// [`validate_mix`]; `null` or an empty list removes it (the plot is then the plain
+    /// curve). With a mix the plan's items are the streams (`part: "stream"`, `id` the
+    /// stream's index) instead of the main curve: the plotted model line is their sum, and
+    /// each stream is drawn dashed under it. Returns the number of streams.
+    ///
+    /// # Errors
+    /// A JS `Error` (key `streams`) for a value that is not a list of streams, or more than
+    /// the engine's most; the streams' values are checked against the parameters when drawn
+    /// (as [`validate_mix`]).
+    pub fn set_mix(&mut self, streams: JsValue) -> Result<usize, JsValue> {
+        let specs = specs_from_js(&streams)?;
+        if specs.len() > groundvib_engine::mix::MAX_STREAMS {
+            return Err(to_js_error(option_error(
+                "streams",
+                format!(
+                    "{} streams: expected 1 to {}",
+                    specs.len(),
+                    groundvib_engine::mix::MAX_STREAMS
+                ),
+            )));
+        }
+        self.mix = specs;
+        Ok(self.mix.len())
+    }
+}
+
+impl Explorer {
+    /// The mix's streams on the parameters `p` (`None`: no mix, or railway mode).
+    pub(crate) fn mix_of(
+        &self,
+        p: &Params,
+        railway: bool,
+    ) -> Result<Option<Mix>, groundvib_engine::Error> {
+        if self.mix.is_empty() || railway {
+            return Ok(None);
+        }
+        Mix::new(p, &self.mix).map(Some)
+    }
+
+    /// The plan's items of a mix: one per stream, on the main curve's grid.
+    pub(crate) fn stream_items(mix: &Mix, o: &Options) -> Vec<Item> {
+        mix.streams()
+            .iter()
+            .enumerate()
+            .map(|(i, s)| Item::new(Part::Stream, i, &s.params, None, o, o.points, None))
+            .collect()
+    }
+
+    /// The streams' dashed lines (each in its colour), from their computed curves.
+    pub(crate) fn stream_lines(&self, mix: &Mix, parts: &[Curve]) -> Vec<Series> {
+        mix.streams()
+            .iter()
+            .zip(parts)
+            .enumerate()
+            .map(|(i, (s, c))| Series {
+                label: stream_label(i, &self.mix[i], &s.params),
+                color: plot::station_color(i),
+                dash: Dash::Dashed,
+                role: Role::Stream,
+                distance_m: s.params.values().a,
+                points: plot::positive_points(c),
+            })
+            .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use groundvib_engine::{Convention, FrequencyGrid, Method, Quantity};
+
+    fn stream(preset: &str, flow: f64, axles: f64) -> StreamSpec {
+        StreamSpec {
+            label: None,
+            preset: Some(preset.into()),
+            values: vec![],
+            flow_per_hour: flow,
+            axles,
+        }
+    }
+
+    /// The page's total (each stream a plan item, computed as a worker does, then summed)
+    /// equals the engine's own mix function to 1e-9.
+    #[test]
+    fn the_total_of_the_plan_items_is_the_engines_mix() {
+        let p = Params::paper().with("a", 40.0).unwrap();
+        let specs = [stream("car", 1200.0, 2.0), stream("truck", 150.0, 5.0)];
+        let mix = Mix::new(&p, &specs).unwrap();
+        let o = Options {
+            points: 96,
+            ..Options::default()
+        };
+        let parts: Vec<Curve> = Explorer::stream_items(&mix, &o)
+            .iter()
+            .map(|it| it.request().unwrap().curve())
+            .collect();
+        let total = total_of(&parts).unwrap();
+        let grid = FrequencyGrid::log_spaced(o.fmin, o.fmax, o.points).unwrap();
+        let (want, alone) = mix.curves(
+            &grid,
+            Quantity::Acceleration,
+            Convention::OneSidedHz,
+            Method::ClosedForm,
+        );
+        assert_eq!(total.psd.len(), 96);
+        for (i, (a, b)) in total.psd.iter().zip(&want.psd).enumerate() {
+            assert!((a - b).abs() <= 1e-9 * b.abs(), "at {i}: {a} vs {b}");
+            let sum = alone[0].psd[i] + alone[1].psd[i];
+            assert!((a - sum).abs() <= 1e-9 * sum.abs());
+        }
+        assert!(total_of(&[]).is_none());
+        assert_eq!(
+            stream_label(1, &specs[1], &mix.streams()[1].params),
+            "stream 2: truck, 150 veh/h × 5 axles (u0 = 144 m)"
+        );
+    }
+}
