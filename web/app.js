@@ -27,6 +27,8 @@ import { setupTraffic } from "./traffic.js";
 import { setupSummary } from "./summary.js";
 import { setupUncertain } from "./uncertain.js";
 import { setupSimulate } from "./simulate.js";
+import { mixRefusal, setupMix } from "./mix.js";
+import { mixProblem } from "./mix-link.js";
 
 /** Source of the changes read from a link. */
 const LINK = "link";
@@ -41,7 +43,9 @@ function start(wasm) {
   const DEFAULTS = wasm.defaults();
   const PRESETS = wasm.presets(); // vehicle and soil presets, track classes, railway fields
   const RAIL_DEFAULTS = PRESETS.railway_defaults;
-  const limits = { ...wasm.limits(), ...wasm.traffic_limits() }; // the engine's bounds and defaults
+  const vehiclePresets = PRESETS.presets.filter((p) => p.kind === "vehicle").map((p) => p.key);
+  // the engine's bounds and defaults; the vehicle presets a mix's stream may name
+  const limits = { ...wasm.limits(), ...wasm.traffic_limits(), mix_presets: vehiclePresets };
   const words = createWords({ specs, sliders: SLIDERS, railFields: PRESETS.railway_fields });
   /** The binding's verdict on a whole state: null when it can be drawn, else a sentence. */
   const checkState = (s) => {
@@ -54,7 +58,16 @@ function start(wasm) {
     }
   };
   // The state in the URL fragment (web/state.js), read before any control is made.
-  const readLink = (hash) => decodeState(hash, keys, wasm.validate, (r, p) => wasm.validate_railway(p, r), limits, words.plain);
+  const readLink = (hash) => {
+    const read = decodeState(hash, keys, wasm.validate, (r, p) => wasm.validate_railway(p, r), limits, words.plain);
+    // the mix is judged by the binding with the link's parameters (the speed sets u0)
+    const why = mixProblem(read.mix, { ...DEFAULTS, ...read.params }, wasm.validate_mix, mixRefusal);
+    if (why) {
+      read.bad.push(`the vehicle mix: ${why}; the mix is left out`);
+      read.mix = null;
+    }
+    return read;
+  };
   const restored = readLink(location.hash);
   const model = createModel({
     defaults: {
@@ -69,6 +82,7 @@ function start(wasm) {
       receivers: [],
       axles: limits.axles_default,
       vary: null,
+      mix: null,
     },
     initial: {
       params: restored.params,
@@ -80,6 +94,7 @@ function start(wasm) {
       pick: restored.pick,
       axles: restored.axles,
       vary: restored.vary,
+      mix: restored.mix,
     },
     validate: bindingChecks(wasm),
   });
@@ -141,10 +156,11 @@ function start(wasm) {
   backend.addLayer(teach.draw);
   const measured = setupMeasured(wasm, { explorer, model, redraw });
   const traffic = setupTraffic({ model, words, limits });
+  setupMix({ wasm, model, presets: PRESETS.presets });
   const decide = setupDecide(wasm, { explorer, model, redraw, words, axles: traffic.axles });
   backend.addLayer(decide.draw);
   setupSummary({ explorer, model, canvas, duration: decide.duration, words });
-  const uncertain = setupUncertain(wasm, { model, words, specs, vary: model.get().vary });
+  const uncertain = setupUncertain(wasm, { model, words, specs, explorer, vary: model.get().vary });
   backend.addLayer(uncertain.draw);
   setupSimulate(wasm, { model, words });
   if (embed) {
@@ -167,6 +183,7 @@ function start(wasm) {
         pick: read.pick === undefined ? limits.picked_hz.default : read.pick,
         axles: read.axles === undefined ? limits.axles_default : read.axles,
         vary: read.vary || null,
+        mix: read.mix || null,
         pins: [],
       },
       { source: LINK },

@@ -14,6 +14,7 @@
 // Explorer.show, which draws the main plot without computing, then calls the layers (the
 // open teaching panels, which draw in their own worker).
 import { poolSize } from "./pool.js";
+import { bindingStreams } from "./mix-link.js";
 
 /**
  * The backend of the wasm `explorer` (bound to the main plot's canvas). `wasm`: the core
@@ -25,6 +26,7 @@ import { poolSize } from "./pool.js";
 export function explorerBackend(explorer, { wasm, pool = null } = {}) {
   let pins = [];
   let receivers = [];
+  let mix = null;
   let workers = pool;
   let poolReady = false;
   const layers = [];
@@ -87,6 +89,10 @@ export function explorerBackend(explorer, { wasm, pool = null } = {}) {
         explorer.set_receivers(new Float64Array(state.receivers));
         receivers = state.receivers;
       }
+      if (state.mix !== mix) {
+        explorer.set_mix(bindingStreams(state.mix));
+        mix = state.mix;
+      }
       const options = optionsOf(state, points, dpr);
       const plan = explorer.plan(state.params, options); // validates: throws a keyed Error
       const onPool = Boolean(workers && poolReady);
@@ -118,12 +124,13 @@ export function explorerBackend(explorer, { wasm, pool = null } = {}) {
 /**
  * The binding's checks of a model patch (the model's `validate`): the pins (each one's
  * parameters and railway, and how many) and the receivers' distances, checked by a spare
- * Explorer that draws nothing. The parameters and the railway's fields are checked when they
+ * Explorer that draws nothing, and a vehicle mix (validate_mix) at the parameters. The parameters and the railway's fields are checked when they
  * are computed (the scheduler rolls a refused value back).
  */
 export function bindingChecks(wasm) {
   const spare = new wasm.Explorer(document.createElement("canvas"));
-  return (patch) => {
+  return (patch, state) => {
+    if (patch.mix) wasm.validate_mix({ ...state.params, ...patch.params }, bindingStreams(patch.mix));
     if (patch.pins) {
       spare.clear_pins();
       for (const pin of patch.pins) spare.pin_params(pin.params, pin.railway ? { railway: pin.railway } : undefined);

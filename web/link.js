@@ -28,6 +28,7 @@ export function setupLink({ model, keys, defaults, railDefaults, limits, onPaste
         pick: s.pick,
         axles: s.axles,
         vary: s.vary,
+        mix: shown.state.mix,
         pins: s.pins.map((p) => p.params),
         pinRails: s.pins.map((p) => p.railway),
         mode: shown.state.mode,

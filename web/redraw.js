@@ -6,7 +6,7 @@
 import { ROLLBACK } from "./model.js";
 
 /** The model's fields that the curve depends on (the picked frequency is the panels' business). */
-const COMPUTED = ["params", "quantity", "spectrum", "db", "mode", "railway", "pins", "receivers"];
+const COMPUTED = ["params", "quantity", "spectrum", "db", "mode", "railway", "pins", "receivers", "mix"];
 
 /**
  * The patch that takes back what a refused state changed, and where to show the message.
@@ -18,7 +18,7 @@ export function rollback(error, state, shown, railDefaults) {
   const key = error && typeof error.key === "string" ? error.key : null;
   const last = shown && shown.state;
   if (!key) return { patch: {}, at: [] };
-  if (key.startsWith("railway")) {
+  if (key.startsWith("railway") || key.startsWith("streams")) {
     // A slider (say v) can make the trains overlap: then the parameters changed since the
     // last drawing are the values to take back, and the message belongs at their boxes.
     const moved = last ? Object.keys(state.params).filter((k) => state.params[k] !== last.params[k]) : [];
@@ -26,6 +26,7 @@ export function rollback(error, state, shown, railDefaults) {
       const params = Object.fromEntries(moved.map((k) => [k, last.params[k]]));
       return { patch: { params }, at: moved.map((k) => `params.${k}`) };
     }
+    if (key.startsWith("streams")) return { patch: {}, at: [key] };
     // Else the railway's field goes back to its value of the last railway drawing.
     const field = key.slice("railway.".length);
     if (!key.startsWith("railway.") || !(field in state.railway)) return { patch: {}, at: [key] };

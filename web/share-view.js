@@ -6,6 +6,7 @@ import { drawnParams } from "./model.js";
 import { trafficView } from "./traffic.js";
 import { copyText, curvesCsv, download, paramsJson, plotPng, readParamsJson, readView, MAX_IMPORT_BYTES } from "./share.js";
 import { checkPick } from "./state.js";
+import { mixRefusal } from "./mix.js";
 
 /** Show the entries of the link that were not used (as text: they come from the URL). */
 function showUrlNote(bad) {
@@ -71,6 +72,7 @@ export function setupShare({ wasm, model, explorer, canvas, link, specs, words, 
       railway: rail,
       railFields,
       trackLabel: summary.track_label || "",
+      mix: state.mix,
     });
     download(new Blob([text], { type: "text/csv" }), "groundvib-psd.csv");
     shareStatus.textContent = `CSV of ${1 + overlays.length} line${overlays.length ? "s" : ""} made.`;
@@ -103,6 +105,7 @@ export function setupShare({ wasm, model, explorer, canvas, link, specs, words, 
       receivers: [...s.receivers],
       traffic: trafficView(state.params, s.axles),
       vary: s.vary && s.vary.rows.length ? s.vary : undefined,
+      mix: state.mode === "road" && state.mix ? state.mix.map((x) => ({ ...x })) : undefined,
     };
   }
 
@@ -137,6 +140,8 @@ export function setupShare({ wasm, model, explorer, canvas, link, specs, words, 
               railDefaults,
               checkPick: (x) => checkPick(x, limits),
               describe: words.plain,
+              validateMix: wasm.validate_mix,
+              mixRefusal,
             }),
           };
         } catch (err) {

@@ -38,7 +38,7 @@ function sameGrid(a, b) {
  * (`railway`, described by `railFields` of the binding's presets()), the quantity, the
  * convention and the units.
  */
-export function curvesCsv({ lines, params, specs, quantity, spectrum, unit, mode = "road", railway = null, railFields = [], trackLabel = "" }) {
+export function curvesCsv({ lines, params, specs, quantity, spectrum, unit, mode = "road", railway = null, railFields = [], trackLabel = "", mix = null }) {
   const out = [
     "# groundvib explorer: ground PSD of traffic-induced vibration (Bencat 1993 model)",
     `# mode: ${mode}${mode === "rail" ? " (railway: trains on a track; u0, sigma_m1, s_y0, gamma0, n not used)" : " (road: Poisson stream of axles)"}`,
@@ -52,6 +52,10 @@ export function curvesCsv({ lines, params, specs, quantity, spectrum, unit, mode
     out.push("# railway (field = value unit):");
     out.push(`#   track = ${railway.track}${trackLabel ? ` (${trackLabel})` : ""}`);
     for (const f of railFields) out.push(`#   ${f.key} = ${railway[f.key]} ${f.unit}`);
+  }
+  if (mode === "road" && mix && mix.length) {
+    out.push(`# vehicle mix of ${mix.length} streams (preset, vehicles/h, axles per vehicle); the first PSD column is their total, then each stream alone:`);
+    mix.forEach((s, i) => out.push(`#   stream ${i + 1} = ${s.preset}, ${s.flow_per_hour}, ${s.axles}`));
   }
   out.push("# lines on different frequency grids are written as separate blocks, separated by a blank line");
   const blocks = [];
@@ -74,7 +78,7 @@ export function curvesCsv({ lines, params, specs, quantity, spectrum, unit, mode
  * The parameter file: the canonical keys at the top level, numbers only (the CLI's
  * `groundvib psd --params FILE.json` format), and, when `view` is given, what the page shows
  * under the one extra key "view": {mode, railway, quantity, spectrum, scale, picked_hz, pins:
- * [{params, railway}], receivers, traffic: {flow_veh_h, axles, speed_kmh}}.
+ * [{params, railway}], receivers, traffic: {flow_veh_h, axles, speed_kmh}, vary, mix}.
  */
 export function paramsJson(params, specs, view = null) {
   const o = {};
@@ -85,8 +89,9 @@ export function paramsJson(params, specs, view = null) {
 
 /** The fields of a file's "view", in the order they are written. */
 import { varyFromView } from "./vary-link.js";
+import { mixFromView, mixProblem } from "./mix-link.js";
 
-export const VIEW_FIELDS = ["mode", "railway", "quantity", "spectrum", "scale", "picked_hz", "pins", "receivers", "traffic", "vary"];
+export const VIEW_FIELDS = ["mode", "railway", "quantity", "spectrum", "scale", "picked_hz", "pins", "receivers", "traffic", "vary", "mix"];
 
 const kind = (x) => (x === null ? "null" : Array.isArray(x) ? "an array" : typeof x);
 
@@ -183,6 +188,10 @@ export function readView(view, ctx) {
   if (axles !== undefined) out.axles = axles;
   // The uncertainty panel's ranges (web/vary-link.js), read in the link's form.
   out.vary = view.vary === undefined ? null : varyFromView(view.vary, new Set(Object.keys(defaults)));
+  // The vehicle mix (web/mix-link.js): its form here, its values by the binding.
+  out.mix = view.mix === undefined || view.mix === null ? null : mixFromView(view.mix, limits.mix_presets || []);
+  const mixWhy = ctx.validateMix ? mixProblem(out.mix, params, ctx.validateMix, ctx.mixRefusal || describe) : null;
+  if (mixWhy) throw new Error(`view.mix: ${mixWhy}`);
   return out;
 }
 

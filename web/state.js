@@ -17,6 +17,8 @@
 //   tph=<trains per hour>, wheelset=<m_w/m1>   the railway's fields (written in rail mode only)
 //   vary=<key>:<lo>:<hi>[:log],..., samples=<N>, seed=<S>   the uncertainty panel's ranges
 //                          (web/vary-link.js)
+//   mix=<preset>:<flow>:<axles>,...   a vehicle mix, one stream each (web/mix-link.js;
+//                          limits.mix_presets: the vehicle presets' keys)
 //   axles=<n>              axles per vehicle of the counted traffic (a whole number, 1 to
 //                          limits.axles_max; the flow is v·3600/(u0·axles), web/traffic.js)
 // Only what differs from the defaults is written, so the default state has no fragment.
@@ -26,6 +28,7 @@
 // binding's limits() (the `limits` argument below).
 
 import { readVary, varyParts, VARY_NAMES } from "./vary-link.js";
+import { mixParts, readMix } from "./mix-link.js";
 
 export const MAX_FRAGMENT = 4096;
 export const MAX_ENTRIES = 64;
@@ -119,6 +122,7 @@ export function encodeState(state, keys, defaults, railDefaults, limits) {
   if (state.pick !== undefined && state.pick !== limits.picked_hz.default) parts.push(`f=${numberString(state.pick)}`);
   if (state.axles !== undefined && limits.axles_default !== undefined && state.axles !== limits.axles_default) parts.push(`axles=${numberString(state.axles)}`);
   parts.push(...varyParts(state.vary));
+  parts.push(...mixParts(state.mix));
   (state.pins || []).forEach((p, i) => {
     parts.push(`pin=${pinText(p, keys, defaults, (state.pinRails || [])[i], railDefaults)}`);
   });
@@ -131,7 +135,7 @@ export function encodeState(state, keys, defaults, railDefaults, limits) {
  * binding's railway validator (throws an Error whose `key` is `railway.<field>`); `limits`:
  * the binding's limits() (the switches' choices, the picked frequency's range, the pins);
  * `describe(error)`: a refusal in words for the note (default: the Error's message). Returns
- * {params (only the good ones), quantity?, spectrum?, scale?, pick?, axles?, pins: [objects],
+ * {params (only the good ones), quantity?, spectrum?, scale?, pick?, axles?, mix?, pins: [objects],
  * pinRails: [railway fields or null, one per pin], mode?,
  * railway: {good railway fields}, bad: [strings]}.
  */
@@ -188,6 +192,8 @@ export function decodeState(hash, keys, validate, validateRail, limits, describe
       const x = parseNumber(value);
       if (Number.isInteger(x) && x >= 1 && x <= limits.axles_max) out.axles = x;
       else out.bad.push(`${label}: axles per vehicle must be a whole number from 1 to ${limits.axles_max}`);
+    } else if (name === "mix" && limits.mix_presets) {
+      readMix(out, value, label, limits.mix_presets);
     } else if (VARY_NAMES.includes(name)) {
       readVary(out, name, value, label, known);
     } else if (name === "mode") {

@@ -4,17 +4,21 @@
 //     state for the plotted band and quantity (as `groundvib sensitivity`), a sorted table
 //     with a bar per row (a tornado chart that a screen reader reads as a table);
 //   * "Ranges": parameters given as ranges (uniform or log-uniform), N Latin-hypercube
-//     samples and a seed; the p10–p90 band, the p50 dashed and the curve drawn in the panel's
-//     own plot (as `groundvib psd --vary … --samples N --seed S`);
-// Both are computed once the sliders pause, only while the panel is open; a request that a
-// newer one overtakes is dropped (a busy worker is ended and started again).
+//     samples and a seed; the p10–p90 band shaded behind the curve on the main plot, its p50
+//     a thin line (as `groundvib psd --vary … --samples N --seed S`; issue 15), with a
+//     progress mark under the plot (#plot-band-status);
+// Both are computed once the sliders pause (the sensitivities only while the panel is open,
+// the band whenever a range is given); a request that a newer one overtakes is dropped (a
+// busy worker is ended and started again). When the state changes the band on the plot is
+// marked stale (drawn faded, "updating" in the legend) until the new one arrives.
 // The simulation of the traffic process itself lives in web/simulate.js.
 import { fmt } from "./format.js";
 import { numberBox } from "./commit.js";
-import { fit } from "./limits.js";
 
-/** The pause after the last change before the panel is computed again, ms. */
-const PAUSE_MS = 250;
+/** The pause after the last change before the panel and the band are computed again, ms. */
+const PAUSE_MS = 300;
+/** The changes of the state that make a drawn band stale. */
+const BAND_FIELDS = ["params", "quantity", "spectrum", "mode", "railway", "mix", "vary"];
 /** Frequencies of the band's plot. */
 const BAND_POINTS = 120;
 
@@ -80,7 +84,7 @@ function drawn(model) {
  * the main redraw; vary() the ranges in use.
  */
 export function setupUncertain(wasm, ctx) {
-  const { model, words, specs } = ctx;
+  const { model, words, specs, explorer } = ctx;
   const $ = (id) => document.getElementById(id);
   const panel = $("uncertain");
   const specOf = new Map(specs.map((s) => [s.key, s]));
@@ -143,13 +147,58 @@ export function setupUncertain(wasm, ctx) {
   const addButton = $("vary-add");
   const bandStatus = $("band-status");
   const bandError = $("band-error");
-  const canvas = $("band-plot");
+  const plotStatus = $("plot-band-status");
   const start = ctx.vary || { rows: [], samples: 64, seed: 1 };
   let rows = start.rows.map((r) => ({ ...r }));
   let samples = start.samples;
   let seed = start.seed;
   let lastBand = null;
-  const bandWorker = latestWorker((m) => (bandStatus.textContent = `The band did not start: ${m}`));
+  const bandWorker = latestWorker((m) => {
+    computing = false;
+    bandStatus.textContent = `The band did not start: ${m}`;
+    say(`The band did not start: ${m}`, "error");
+  });
+  let bandGen = 0; // bumped by every change: an answer for an older state is dropped
+  let bandKey = null; // what the band on the plot was computed for
+  let computing = false;
+
+  /** The progress mark under the plot. */
+  function say(text, state) {
+    plotStatus.hidden = !text;
+    if (plotStatus.textContent !== text) plotStatus.textContent = text;
+    plotStatus.dataset.state = state;
+  }
+  /** The main plot's legend changed (the band came, went or went stale): the views follow. */
+  function relegend(legend) {
+    const shown = model.shown;
+    if (shown && shown.summary) model.show({ ...shown, summary: { ...shown.summary, legend } });
+  }
+  /** Put `band` (or null) on the main plot. */
+  function plotBand(band) {
+    try {
+      relegend(explorer.set_band(band));
+    } catch (e) {
+      say(`The band was not drawn: ${words.plain(e)}`, "error");
+    }
+  }
+  const keyOf = (d) => JSON.stringify([d.params, d.railway, d.state.quantity, d.state.spectrum, d.band, vary()]);
+  // A change of what the band depends on: the band on the plot is marked stale (the next
+  // drawing shows it faded) and any computation of it stops, so it costs the live redraw nothing.
+  model.onChange(({ changed }) => {
+    if (!BAND_FIELDS.some((f) => changed.has(f))) return;
+    bandGen += 1;
+    if (computing) {
+      bandWorker.stop();
+      computing = false;
+    }
+    if (lastBand && explorer.set_band_stale(true)) {
+      say("computing band… (the faded band belongs to the previous state)", "stale");
+      if (!changed.has("params") && !changed.has("mix")) {
+        explorer.redraw();
+        relegend(explorer.legend());
+      }
+    }
+  });
 
   const vary = () => ({ rows: rows.map((r) => ({ ...r })), samples, seed });
   const SELF = {}; // the source of this panel's own writes to the model
@@ -312,9 +361,24 @@ export function setupUncertain(wasm, ctx) {
   function computeBand(d) {
     bandError.hidden = true;
     bandError.textContent = "";
-    if (rows.length === 0) {
-      bandStatus.textContent = "Add a parameter's range for a percentile band.";
+    if (rows.length === 0 || d.state.mix) {
+      bandStatus.textContent = rows.length
+        ? "No band with a vehicle mix: the ranges vary one vehicle's parameters, the mix has several."
+        : "Add a parameter's range for a percentile band.";
+      bandStatus.dataset.state = rows.length ? "off" : "";
+      if (lastBand || bandKey) plotBand(null);
       lastBand = null;
+      bandKey = null;
+      say(rows.length ? "No band with a vehicle mix." : "", rows.length ? "off" : "");
+      return;
+    }
+    const key = keyOf(d);
+    if (key === bandKey && lastBand) {
+      // the state came back to the band's (or only the pins or the scale changed)
+      explorer.set_band_stale(false);
+      explorer.redraw();
+      relegend(explorer.legend());
+      say(`Band of ${lastBand.samples} samples shaded behind the curve.`, "done");
       return;
     }
     const request = {
@@ -328,19 +392,29 @@ export function setupUncertain(wasm, ctx) {
     };
     bandStatus.textContent = `Computing the band over ${samples} samples…`;
     bandStatus.dataset.state = "busy";
+    say(`computing band… (${samples} samples)`, lastBand ? "stale" : "busy");
+    const gen = bandGen;
+    computing = true;
     bandWorker.ask({ kind: "band", params: d.params, railway: d.railway, request }, (msg) => {
+      computing = false;
+      if (gen !== bandGen) return; // the state changed meanwhile: a newer band is asked for
       if (msg.error) {
         bandStatus.textContent = "Not computed.";
         bandStatus.dataset.state = "error";
         bandError.textContent = refusal(msg.error);
         bandError.hidden = false;
         lastBand = null;
+        bandKey = null;
+        plotBand(null);
+        say(`No band: ${bandError.textContent}`, "error");
         return;
       }
       lastBand = msg.result;
-      drawBand();
+      bandKey = key;
+      plotBand(lastBand);
       bandStatus.textContent = `Band of ${samples} samples ready (seed ${seed}).`;
       bandStatus.dataset.state = "done";
+      say(`Band of ${samples} samples shaded behind the curve.`, "done");
     });
   }
 
@@ -352,23 +426,14 @@ export function setupUncertain(wasm, ctx) {
     return m ? `${label(m[1])}: ${text}` : text;
   }
 
-  function drawBand() {
-    if (!lastBand || !fit(canvas)) return;
-    try {
-      const aria = wasm.draw_uncertainty_band(canvas, lastBand, window.devicePixelRatio || 1);
-      canvas.setAttribute("aria-label", aria);
-    } catch (e) {
-      bandStatus.textContent = `Not drawn: ${words.plain(e)}`;
-    }
-  }
-
   // ---- scheduling --------------------------------------------------------------------------
   function compute() {
     timer = 0;
-    if (!panel.open) return;
     const d = drawn(model);
-    if (!d) return;
-    computeSensitivities(d);
+    // a newer state is on its way to the plot: its drawing asks again
+    const now = model.get();
+    if (!d || BAND_FIELDS.some((f) => f !== "vary" && d.state[f] !== now[f])) return;
+    if (panel.open) computeSensitivities(d);
     computeBand(d);
   }
   function schedule() {
@@ -381,9 +446,9 @@ export function setupUncertain(wasm, ctx) {
   renderRows();
 
   const api = {
-    /** The main redraw drew a new curve: compute the open panel again once things pause. */
+    /** The main redraw drew a new curve: compute the open panel and the band once things pause. */
     draw() {
-      if (panel.open) schedule();
+      if (panel.open || rows.length || lastBand) schedule();
     },
     /** The ranges in use: {rows: [{key, lo, hi, log}], samples, seed}. */
     vary,

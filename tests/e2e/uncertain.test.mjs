@@ -78,8 +78,8 @@ test("ranges: the band's p50 equals groundvib psd --vary; LO = HI gives the curv
   await page.waitForFunction(() => /32 samples ready \(seed 7\)/.test(document.getElementById("band-status").textContent), null, { timeout: 30000 });
   const { band } = await waitBand();
   assert.equal(band.samples, 32);
-  assert.ok((await distinctColours(page, "band-plot")) > 5, "the band is drawn");
-  assert.match(await page.getAttribute("#band-plot", "aria-label"), /Percentile band of the velocity PSD/);
+  // the band is shaded behind the curve on the main plot (tests/e2e/band.test.mjs for more)
+  await page.waitForFunction(() => [...document.querySelectorAll("#plot-legend li")].some((li) => li.textContent === "p10–p90 band (32 samples)"), null, { timeout: 30000 });
   for (let i = 0; i < band.p50.length; i++) assert.ok(band.p10[i] <= band.p50[i] && band.p50[i] <= band.p90[i]);
   const bin = await cli();
   if (bin) {

@@ -29,7 +29,14 @@ struct StreamJs {
     #[serde(default)]
     values: BTreeMap<String, f64>,
     flow_per_hour: f64,
+    /// Axles per vehicle (2 when not given, as in a mix file).
+    #[serde(default = "two_axles")]
     axles: f64,
+}
+
+/// The axles of a stream that does not say (as `groundvib psd --mix`).
+fn two_axles() -> f64 {
+    2.0
 }
 
 impl From<StreamJs> for StreamSpec {

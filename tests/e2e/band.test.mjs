@@ -1,0 +1,99 @@
+// End-to-end test of the uncertainty band on the main plot (dist/, issue 15): with a range
+// given, the p10–p90 band is computed in the uncertainty worker once the sliders pause,
+// announced under the plot ("computing band…", then done), shaded behind the curve (the
+// canvas's pixels between p10 and p90 are the band's tint, not the white background) and
+// named in the legend; a slider step marks it stale (faded, "updating") until the new band
+// arrives; removing the range removes it.
+import { test, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { commit, openPage, settle } from "./helpers.mjs";
+
+let session, page;
+
+before(async () => {
+  session = await openPage();
+  page = session.page;
+  await settle(page);
+  await page.click("#uncertain > summary");
+});
+
+after(async () => {
+  await session?.close();
+});
+
+const legend = () => page.$$eval("#plot-legend li", (lis) => lis.map((li) => li.textContent));
+const bandState = () => page.getAttribute("#plot-band-status", "data-state");
+const waitDone = () => page.waitForFunction(() => document.getElementById("plot-band-status").dataset.state === "done", null, { timeout: 60000 });
+
+/**
+ * Points inside the band and away from the lines: per canvas column across the plot where
+ * the band is at least 14 device pixels tall, the row halfway between the p90 and the
+ * curve (or the p10 and the curve, whichever gap is larger), with that pixel's colour.
+ */
+function bandPixels() {
+  return page.evaluate(() => {
+    const ex = window.groundvibExplorer;
+    const c = document.getElementById("psd-plot");
+    const ctx = c.getContext("2d");
+    const out = [];
+    for (let k = 1; k < 40; k++) {
+      const x = Math.round((c.width * k) / 40);
+      const b = ex.band_at(x);
+      const p = ex.probe(x);
+      if (!b || !p || b.y_p10 - b.y_p90 < 14) continue;
+      const up = p.y - b.y_p90;
+      const down = b.y_p10 - p.y;
+      const y = Math.round(up > down ? (b.y_p90 + p.y) / 2 : (b.y_p10 + p.y) / 2);
+      if (Math.max(up, down) < 8) continue;
+      const [r, g, bl] = ctx.getImageData(x, y, 1, 1).data;
+      out.push({ x, y, r, g, b: bl, stale: b.stale });
+    }
+    return out;
+  });
+}
+
+const tinted = (px) => px.r < 225 && px.b > px.r + 20; // the sky-blue shading on white
+const white = (px) => px.r > 250 && px.g > 250 && px.b > 250;
+
+test("band: shaded behind the main curve with a legend entry, stale after a slider step, gone with the range", async () => {
+  await commit(page, "#vary-samples", "16");
+  await page.click("#vary-add"); // soil damping D from 0.8 to 1.25 times its value
+  await page.waitForFunction(() => /computing band/.test(document.getElementById("plot-band-status").textContent), null, { timeout: 10000 });
+  await waitDone();
+  await page.waitForFunction(() => [...document.querySelectorAll("#plot-legend li")].some((li) => li.textContent === "p10–p90 band (16 samples)"), null, { timeout: 10000 });
+  assert.ok((await legend()).includes("p50 (16 samples)"));
+  const band = await bandPixels();
+  assert.ok(band.length >= 3, `${band.length} columns with a band at least 14 px tall`);
+  const shaded = band.filter(tinted);
+  assert.ok(shaded.length >= band.length * 0.7, `shaded: ${JSON.stringify(band.slice(0, 6))}`);
+  assert.ok(band.every((p) => !p.stale));
+
+  // a slider step: the band of the old state is marked stale (faded) until the new one comes
+  await page.focus("#v");
+  await page.keyboard.press("ArrowRight");
+  await settle(page);
+  assert.equal(await bandState(), "stale");
+  assert.match(await page.textContent("#plot-band-status"), /computing band/);
+  assert.ok((await legend()).includes("p10–p90 band (16 samples, updating)"), (await legend()).join(" | "));
+  const faded = await page.evaluate(() => window.groundvibExplorer.band_at(document.getElementById("psd-plot").width / 2));
+  assert.equal(faded.stale, true);
+  await waitDone();
+  assert.ok((await legend()).includes("p10–p90 band (16 samples)"));
+  const fresh = await bandPixels();
+  assert.ok(fresh.length >= 3 && fresh.every((p) => !p.stale) && fresh.filter(tinted).length >= fresh.length * 0.7, JSON.stringify(fresh.slice(0, 6)));
+
+  // removing the range removes the band: those pixels are the background again
+  await page.click(".vary-row .vary-remove");
+  await settle(page);
+  await page.waitForFunction(() => window.groundvibExplorer.band_at(document.getElementById("psd-plot").width / 2) === null, null, { timeout: 10000 });
+  assert.ok(!(await legend()).some((t) => /p10–p90/.test(t)));
+  const gone = await page.evaluate((pts) => {
+    const ctx = document.getElementById("psd-plot").getContext("2d");
+    return pts.map(({ x, y }) => {
+      const [r, g, b] = ctx.getImageData(x, y, 1, 1).data;
+      return { r, g, b };
+    });
+  }, fresh);
+  assert.ok(gone.filter(white).length >= gone.length * 0.6, `after removing: ${JSON.stringify(gone.slice(0, 6))}`);
+  assert.ok(await page.isHidden("#plot-band-status"));
+});

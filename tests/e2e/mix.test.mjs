@@ -1,0 +1,129 @@
+// End-to-end test of the vehicle mix on the built page (dist/, issue 14): two streams (car and
+// truck) in the mix table; the legend names them; the plotted total equals the sum of the two
+// streams computed alone (each as the plain curve of its vehicle and axle spacing, in another
+// tab) to 1e-9; the CSV says what is plotted; the link carries the mix and reads it back; a bad
+// flow is refused naming the stream and the field and changes nothing; removing every stream
+// gives back exactly the plain curve.
+import { test, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { readFile } from "node:fs/promises";
+import { commit, openPage, settle } from "./helpers.mjs";
+
+let session, page;
+/** The plain curve before any mix. */
+let plain;
+
+before(async () => {
+  session = await openPage();
+  page = session.page;
+  await settle(page);
+  plain = await page.evaluate(() => window.groundvibExplorer.curve());
+});
+
+after(async () => {
+  await session?.close();
+});
+
+const curve = () => page.evaluate(() => window.groundvibExplorer.curve());
+const legend = () => page.$$eval("#plot-legend li", (lis) => lis.map((li) => li.textContent));
+
+/** The plain curve of a vehicle preset at axle spacing u0 (m), computed alone in another tab. */
+async function alone(preset, u0) {
+  const other = await session.open("");
+  await other.selectOption("#vehicle-preset", preset);
+  await settle(other);
+  await commit(other, "#u0-number", String(u0));
+  await settle(other);
+  const c = await other.evaluate(() => window.groundvibExplorer.curve());
+  await other.close();
+  return c;
+}
+
+test("mix: car + truck, the legend, the total is the sum of the streams alone, the CSV and the link", async () => {
+  await page.click("#mix-add");
+  await settle(page);
+  await page.click("#mix-add");
+  await settle(page);
+  await page.selectOption("#mix-preset-0", "car");
+  await page.selectOption("#mix-preset-1", "truck");
+  await commit(page, "#mix-flow_per_hour-0", "1200");
+  await commit(page, "#mix-axles-0", "2");
+  await commit(page, "#mix-flow_per_hour-1", "150");
+  await commit(page, "#mix-axles-1", "5");
+  await settle(page);
+  // keyboard and screen-reader names
+  assert.equal(await page.getAttribute("#mix-table tbody tr:nth-child(2) .mix-remove", "aria-label"), "Remove stream 2");
+  assert.equal(await page.textContent("label[for=mix-flow_per_hour-1]"), "Stream 2 flow, vehicles per hour");
+  const names = await legend();
+  assert.equal(names[0], "total of 2 streams at a = 18 m", names.join(" | "));
+  assert.ok(names.includes("stream 1: car, 1200 veh/h × 2 axles (u0 = 45 m) (dashed)"), names.join(" | "));
+  assert.ok(names.includes("stream 2: truck, 150 veh/h × 5 axles (u0 = 144 m) (dashed)"), names.join(" | "));
+
+  const total = await curve();
+  const lines = await page.evaluate(() => window.groundvibExplorer.overlay_curves().filter((l) => l.role === "stream"));
+  assert.equal(lines.length, 2);
+  // v = 30 m/s: 1200 two-axle cars an hour, an axle every 45 m; 150 five-axle trucks, 144 m
+  const car = await alone("car", 45);
+  const truck = await alone("truck", 144);
+  let worst = 0;
+  for (let i = 0; i < total.psd.length; i++) {
+    assert.equal(total.frequency_hz[i], car.frequency_hz[i]);
+    const sum = car.psd[i] + truck.psd[i];
+    worst = Math.max(worst, Math.abs(total.psd[i] / sum - 1));
+  }
+  assert.ok(worst <= 1e-9, `total vs car + truck alone: worst relative difference ${worst}`);
+  assert.ok(total.psd.some((y, i) => Math.abs(y / plain.psd[i] - 1) > 1e-3), "the mix changes the curve");
+
+  // the CSV: the total first, then each stream; the header says what is plotted
+  const [d] = await Promise.all([page.waitForEvent("download"), page.click("#export-csv")]);
+  const csv = (await readFile(await d.path())).toString("utf8");
+  assert.match(csv, /# vehicle mix of 2 streams .*the first PSD column is their total/);
+  assert.match(csv, /#   stream 2 = truck, 150, 5/);
+  const head = csv.split("\n").find((l) => l.startsWith("frequency_hz"));
+  assert.match(head, /^frequency_hz,total of 2 streams at a = 18 m,"stream 1: car, 1200 veh\/h × 2 axles \(u0 = 45 m\)",/);
+  const row = csv.split("\n")[csv.split("\n").indexOf(head) + 10].split(",").map(Number);
+  assert.ok(Math.abs(row[1] / (row[2] + row[3]) - 1) < 1e-12, "CSV: the total column is the sum of the stream columns");
+
+  // the link carries the mix, and reads it back in a new tab
+  await page.waitForFunction(() => /mix=car:1200:2,truck:150:5/.test(location.hash), null, { timeout: 10000 });
+  const hash = await page.evaluate(() => location.hash);
+  const back = await session.open(hash);
+  await settle(back);
+  const read = await back.evaluate(() => window.groundvibExplorer.curve());
+  assert.deepEqual(read.psd, total.psd, "the link's mix draws the same total");
+  assert.equal(await back.inputValue("#mix-flow_per_hour-1"), "150");
+  await back.close();
+  // a bad mix in a link is named in the URL note, not dropped silently
+  const bad = await session.open("#mix=car:-5:2");
+  await settle(bad);
+  const note = await bad.textContent("#url-note");
+  assert.match(note, /Stream 1, flow \(vehicles\/h\): a flow of -5 vehicles per hour must be a finite number above 0/);
+  await bad.close();
+});
+
+test("mix: a bad flow names the stream and the field and changes nothing; removing every stream gives the plain curve", async () => {
+  const before = await curve();
+  const hash = await page.evaluate(() => location.hash);
+  await commit(page, "#mix-flow_per_hour-1", "-3");
+  await settle(page);
+  const error = await page.textContent("#mix-flow_per_hour-1-error");
+  assert.match(error, /^Stream 2, flow \(vehicles\/h\): a flow of -3 vehicles per hour must be a finite number above 0/);
+  assert.equal(await page.getAttribute("#mix-flow_per_hour-1", "aria-invalid"), "true");
+  assert.deepEqual((await curve()).psd, before.psd, "nothing redrawn");
+  assert.equal(await page.evaluate(() => location.hash), hash, "the link unchanged");
+  // an axle spacing out of range (u0 = v·3600/(flow·axles)) is the engine's to refuse too
+  await commit(page, "#mix-flow_per_hour-1", "1e11");
+  assert.match(await page.textContent("#mix-flow_per_hour-1-error"), /^Stream 2, flow and axles \(the axle spacing u₀ they give\): .*1e-6 <= u0 <= 1e9 m/);
+  await commit(page, "#mix-flow_per_hour-1", "150");
+  await settle(page);
+
+  await page.click("#mix-table tbody tr:nth-child(2) .mix-remove");
+  await settle(page);
+  await page.click("#mix-table tbody tr:nth-child(1) .mix-remove");
+  await settle(page);
+  assert.ok(await page.isHidden("#mix-table"));
+  const after = await curve();
+  assert.deepEqual(after.psd, plain.psd, "exactly the plain curve again");
+  assert.deepEqual(await legend(), [], "no legend with the curve alone");
+  assert.doesNotMatch(await page.evaluate(() => location.hash), /mix=/);
+});
