@@ -116,6 +116,7 @@ impl Explorer {
         if let Some(b) = self.band.as_mut() {
             b.stale = stale;
         }
+        self.relegend();
         self.band.is_some()
     }
 

@@ -680,7 +680,7 @@ impl Explorer {
             if streams.len() != m.streams().len() {
                 return Err(convert::state_error("a stream of the mix was not computed"));
             }
-            curve = mix::total_of(&streams);
+            curve = groundvib_engine::mix::total(&streams);
             extra = self.stream_lines(m, &streams);
         }
         let curve = curve.ok_or_else(|| convert::state_error("no main curve"))?;

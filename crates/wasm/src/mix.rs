@@ -4,7 +4,7 @@
 //! line is their sum, and each stream is drawn dashed in its own colour under it.
 
 use groundvib_engine::format::sig4;
-use groundvib_engine::mix::{Mix, StreamSpec};
+use groundvib_engine::mix::{Mix, StreamSpec, MAX_STREAMS};
 use groundvib_engine::{Curve, Params};
 use groundvib_wasm_shared::convert::{self, option_error, params_from_js, to_js_error};
 use groundvib_wasm_shared::plot::{self, Role, Series};
@@ -107,24 +107,6 @@ pub fn validate_mix(params: JsValue, streams: JsValue) -> Result<JsValue, JsValu
     Ok(convert::to_js(&out))
 }
 
-/// The total of the streams' curves (all on one grid): the PSDs and the evaluation counts
-/// added in stream order, converged when every stream is (as the engine's `Mix::curves`).
-/// `None` without streams.
-pub(crate) fn total_of(parts: &[Curve]) -> Option<Curve> {
-    let (first, rest) = parts.split_first()?;
-    let mut total = first.clone();
-    for c in rest {
-        for (t, y) in total.psd.iter_mut().zip(&c.psd) {
-            *t += y;
-        }
-        for (t, e) in total.evaluations.iter_mut().zip(&c.evaluations) {
-            *t += e;
-        }
-        total.converged &= c.converged;
-    }
-    Some(total)
-}
-
 /// The legend text of stream `i`.
 fn stream_label(i: usize, spec: &StreamSpec, p: &Params) -> String {
     let name = spec
@@ -160,14 +142,10 @@ impl Explorer {
     /// (as [`validate_mix`]).
     pub fn set_mix(&mut self, streams: JsValue) -> Result<usize, JsValue> {
         let specs = specs_from_js(&streams)?;
-        if specs.len() > groundvib_engine::mix::MAX_STREAMS {
+        if specs.len() > MAX_STREAMS {
             return Err(to_js_error(option_error(
                 "streams",
-                format!(
-                    "{} streams: expected 1 to {}",
-                    specs.len(),
-                    groundvib_engine::mix::MAX_STREAMS
-                ),
+                format!("{} streams: expected 1 to {}", specs.len(), MAX_STREAMS),
             )));
         }
         self.mix = specs;
@@ -245,7 +223,7 @@ mod tests {
             .iter()
             .map(|it| it.request().unwrap().curve())
             .collect();
-        let total = total_of(&parts).unwrap();
+        let total = groundvib_engine::mix::total(&parts).unwrap();
         let grid = FrequencyGrid::log_spaced(o.fmin, o.fmax, o.points).unwrap();
         let (want, alone) = mix.curves(
             &grid,
@@ -259,7 +237,7 @@ mod tests {
             let sum = alone[0].psd[i] + alone[1].psd[i];
             assert!((a - sum).abs() <= 1e-9 * sum.abs());
         }
-        assert!(total_of(&[]).is_none());
+        assert!(groundvib_engine::mix::total(&[]).is_none());
         assert_eq!(
             stream_label(1, &specs[1], &mix.streams()[1].params),
             "stream 2: truck, 150 veh/h × 5 axles (u0 = 144 m)"

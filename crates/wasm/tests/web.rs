@@ -758,3 +758,105 @@ fn uncertainty_binding_answers_and_names_bad_ranges() {
     let e = simulate_batch(obj(&[]), obj(&[]), sim(&[])).unwrap_err();
     assert_eq!(error_key(&e).as_deref(), Some("railway"));
 }
+
+/// A stream of a mix as JS.
+fn stream(preset: &str, flow: f64, axles: f64) -> JsValue {
+    obj(&[
+        ("preset", preset.into()),
+        ("flow_per_hour", flow.into()),
+        ("axles", axles.into()),
+    ])
+}
+
+#[wasm_bindgen_test]
+fn a_mix_plans_its_streams_and_draws_their_total_and_a_band_shades_behind() {
+    let streams: js_sys::Array = [stream("car", 1200.0, 2.0), stream("truck", 150.0, 5.0)]
+        .into_iter()
+        .collect();
+    let params = obj(&[("a", 40.0.into())]);
+    let options = obj(&[("points", 64.0.into())]);
+    // validate_mix: the streams' axle spacings; a bad flow named by stream and field
+    let v = groundvib_wasm::validate_mix(params.clone(), streams.clone().into()).unwrap();
+    let list = js_sys::Array::from(&v);
+    assert_eq!(num(&list.get(0), "u0"), 45.0);
+    assert_eq!(num(&list.get(1), "u0"), 144.0);
+    let bad: js_sys::Array = [stream("car", 1200.0, 2.0), stream("truck", -3.0, 5.0)]
+        .into_iter()
+        .collect();
+    let e = groundvib_wasm::validate_mix(params.clone(), bad.into()).unwrap_err();
+    assert_eq!(error_key(&e).as_deref(), Some("streams[1].flow_per_hour"));
+    assert!(message(&e).contains("-3"), "{}", message(&e));
+
+    let mut ex = Explorer::new(canvas());
+    assert_eq!(ex.set_mix(streams.into()).unwrap(), 2);
+    let plan = ex.plan(params.clone(), options.clone()).unwrap();
+    let parts: Vec<String> = js_sys::Array::from(&plan)
+        .iter()
+        .map(|it| get(&it, "part").as_string().unwrap())
+        .collect();
+    assert_eq!(parts, ["stream", "stream"]);
+    let results = compute_plan(&plan);
+    let s = ex
+        .show(params.clone(), options.clone(), results.clone())
+        .unwrap();
+    let total = f64s(&get(&ex.curve(), "psd"));
+    let (p0, p1) = (
+        f64s(&get(&results.get(0), "psd")),
+        f64s(&get(&results.get(1), "psd")),
+    );
+    for i in 0..total.len() {
+        let sum = p0[i] + p1[i];
+        assert!((total[i] / sum - 1.0).abs() <= 1e-12, "at {i}");
+    }
+    let legend = js_sys::Array::from(&get(&s, "legend"));
+    assert_eq!(legend.length(), 3);
+    assert_eq!(
+        get(&legend.get(0), "label").as_string().unwrap(),
+        "total of 2 streams at a = 40 m"
+    );
+    assert_eq!(get(&legend.get(2), "role").as_string().unwrap(), "stream");
+    // no mix: the plain curve again
+    ex.set_mix(JsValue::NULL).unwrap();
+    let plan = ex.plan(params.clone(), options.clone()).unwrap();
+    assert_eq!(array_len(&plan), 1);
+    ex.show(params.clone(), options.clone(), compute_plan(&plan))
+        .unwrap();
+
+    // a band: legend entries, pixel rows at a column, stale and removed
+    let c = ex.curve();
+    let psd = f64s(&get(&c, "psd"));
+    let f = get(&c, "frequency_hz");
+    let scaled = |k: f64| -> JsValue {
+        js_sys::Float64Array::from(psd.iter().map(|y| y * k).collect::<Vec<_>>().as_slice()).into()
+    };
+    let band = obj(&[
+        ("frequency_hz", f),
+        ("p10", scaled(0.5)),
+        ("p50", scaled(1.0)),
+        ("p90", scaled(2.0)),
+        ("unit", get(&c, "unit")),
+        ("samples", 16.0.into()),
+    ]);
+    let legend = js_sys::Array::from(&ex.set_band(band).unwrap());
+    let labels: Vec<String> = legend
+        .iter()
+        .map(|e| get(&e, "label").as_string().unwrap())
+        .collect();
+    assert_eq!(
+        labels,
+        [
+            "current: model at a = 40 m",
+            "p10–p90 band (16 samples)",
+            "p50 (16 samples)"
+        ]
+    );
+    let at = ex.band_at(400.0);
+    assert!(num(&at, "y_p90") < num(&at, "y_p50") && num(&at, "y_p50") < num(&at, "y_p10"));
+    assert!((num(&at, "y_p50") - num(&ex.probe(400.0), "y")).abs() < 1.0);
+    assert!(ex.set_band_stale(true));
+    assert_eq!(get(&at, "stale").as_bool(), Some(false));
+    assert_eq!(get(&ex.band_at(400.0), "stale").as_bool(), Some(true));
+    ex.set_band(JsValue::NULL).unwrap();
+    assert!(ex.band_at(400.0).is_null());
+    assert_eq!(array_len(&ex.legend()), 0);
+}

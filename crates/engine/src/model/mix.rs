@@ -153,16 +153,25 @@ impl Mix {
             .iter()
             .map(|s| Model::new(&s.params).curve(grid, quantity, convention, method))
             .collect();
-        let mut total = parts[0].clone();
-        for c in &parts[1..] {
-            for (t, y) in total.psd.iter_mut().zip(&c.psd) {
-                *t += y;
-            }
-            for (t, e) in total.evaluations.iter_mut().zip(&c.evaluations) {
-                *t += e;
-            }
-            total.converged &= c.converged;
-        }
+        let total = total(&parts).expect("a mix has at least one stream");
         (total, parts)
     }
+}
+
+/// The total of streams' curves on one grid: the PSDs and the evaluation counts added in
+/// stream order, converged when every stream is; `None` for no curves. (The page computes the
+/// streams' curves apart, in its workers, and adds them with this.)
+pub fn total(parts: &[Curve]) -> Option<Curve> {
+    let (first, rest) = parts.split_first()?;
+    let mut total = first.clone();
+    for c in rest {
+        for (t, y) in total.psd.iter_mut().zip(&c.psd) {
+            *t += y;
+        }
+        for (t, e) in total.evaluations.iter_mut().zip(&c.evaluations) {
+            *t += e;
+        }
+        total.converged &= c.converged;
+    }
+    Some(total)
 }
