@@ -121,7 +121,7 @@ export function setupMix({ wasm, model, presets }) {
       sel.id = selId;
       sel.className = "mix-preset";
       for (const p of vehicles) sel.add(new Option(p.label, p.key));
-      sel.add(new Option("the sliders' vehicle (custom)", CUSTOM));
+      sel.add(new Option("custom (the sliders')", CUSTOM));
       sel.value = s.preset;
       sel.addEventListener("change", () => {
         const next = current().map((x, j) => (j === i ? { ...x, preset: sel.value } : x));

@@ -7,7 +7,7 @@
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { readFile } from "node:fs/promises";
-import { commit, openPage, settle } from "./helpers.mjs";
+import { ROOT, commit, openPage, screenshot, settle } from "./helpers.mjs";
 
 let session, page;
 /** The plain curve before any mix. */
@@ -126,4 +126,30 @@ test("mix: a bad flow names the stream and the field and changes nothing; removi
   assert.deepEqual(after.psd, plain.psd, "exactly the plain curve again");
   assert.deepEqual(await legend(), [], "no legend with the curve alone");
   assert.doesNotMatch(await page.evaluate(() => location.hash), /mix=/);
+});
+
+test("axe-core audit with a mix of two streams (one with a bad entry) and a band: no violations; the table fits a phone", async () => {
+  // axe is injected as an inline script, which the page's CSP forbids: a context that
+  // bypasses CSP, for this test only.
+  const audit = await openPage({ bypassCSP: true, path: "#mix=car:1200:2,truck:150:5" });
+  try {
+    const p = audit.page;
+    await settle(p);
+    assert.equal(await p.$$eval("#mix-table tbody tr", (trs) => trs.length), 2);
+    await commit(p, "#mix-axles-0", "abc"); // an error message on show
+    await settle(p);
+    assert.match(await p.textContent("#mix-axles-0-error"), /^Stream 1, axles per vehicle: “abc” is not a number/);
+    const overflow = await p.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
+    assert.ok(overflow <= 1, `the page is ${overflow} px wider than the window`);
+    await p.addScriptTag({ path: `${ROOT}node_modules/axe-core/axe.min.js` });
+    const result = await p.evaluate(async () => {
+      const r = await window.axe.run(document, { resultTypes: ["violations"] });
+      return r.violations.map((v) => ({ id: v.id, impact: v.impact, help: v.help, nodes: v.nodes.slice(0, 5).map((n) => n.target.join(" ")) }));
+    });
+    assert.deepEqual(result, []);
+    assert.deepEqual(await audit.cspViolations(), []);
+    await screenshot(p, "mix");
+  } finally {
+    await audit.close();
+  }
 });
