@@ -227,3 +227,15 @@ export async function stepSlider(page, id, steps) {
   }
   return page.evaluate(() => performance.getEntriesByName("redraw").map((m) => m.duration));
 }
+
+/**
+ * The axe-core audit of `page` (opened with `bypassCSP: true`: axe is injected as an inline
+ * script): its violations as [{id, impact, help, nodes}], empty when there are none.
+ */
+export async function axeViolations(page) {
+  await page.addScriptTag({ path: `${ROOT}node_modules/axe-core/axe.min.js` });
+  return page.evaluate(async () => {
+    const r = await window.axe.run(document, { resultTypes: ["violations"] });
+    return r.violations.map((v) => ({ id: v.id, impact: v.impact, help: v.help, nodes: v.nodes.slice(0, 5).map((n) => n.target.join(" ")) }));
+  });
+}

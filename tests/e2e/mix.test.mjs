@@ -7,7 +7,7 @@
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { readFile } from "node:fs/promises";
-import { ROOT, commit, openPage, screenshot, settle } from "./helpers.mjs";
+import { axeViolations, commit, openPage, screenshot, settle } from "./helpers.mjs";
 
 let session, page;
 /** The plain curve before any mix. */
@@ -141,12 +141,7 @@ test("axe-core audit with a mix of two streams (one with a bad entry) and a band
     assert.match(await p.textContent("#mix-axles-0-error"), /^Stream 1, axles per vehicle: “abc” is not a number/);
     const overflow = await p.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
     assert.ok(overflow <= 1, `the page is ${overflow} px wider than the window`);
-    await p.addScriptTag({ path: `${ROOT}node_modules/axe-core/axe.min.js` });
-    const result = await p.evaluate(async () => {
-      const r = await window.axe.run(document, { resultTypes: ["violations"] });
-      return r.violations.map((v) => ({ id: v.id, impact: v.impact, help: v.help, nodes: v.nodes.slice(0, 5).map((n) => n.target.join(" ")) }));
-    });
-    assert.deepEqual(result, []);
+    assert.deepEqual(await axeViolations(p), []);
     assert.deepEqual(await audit.cspViolations(), []);
     await screenshot(p, "mix");
   } finally {

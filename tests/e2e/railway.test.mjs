@@ -6,7 +6,7 @@
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { readFile, writeFile } from "node:fs/promises";
-import { ROOT, commit, figurePath, openPage, canvasHash, distinctColours, screenshot, settle as settlePage, dragSlider, stepSlider } from "./helpers.mjs";
+import { axeViolations, commit, figurePath, openPage, canvasHash, distinctColours, screenshot, settle as settlePage, dragSlider, stepSlider } from "./helpers.mjs";
 
 let session, page;
 
@@ -304,12 +304,7 @@ test("axe-core audit in railway mode with the panels open: no violations", async
     await commit(p, "#rail-trains_per_hour", "abc"); // an error message on show
     await settlePage(p);
     await settlePage(p);
-    await p.addScriptTag({ path: `${ROOT}node_modules/axe-core/axe.min.js` });
-    const result = await p.evaluate(async () => {
-      const r = await window.axe.run(document, { resultTypes: ["violations"] });
-      return r.violations.map((v) => ({ id: v.id, impact: v.impact, help: v.help, nodes: v.nodes.slice(0, 5).map((n) => n.target.join(" ")) }));
-    });
-    assert.deepEqual(result, []);
+    assert.deepEqual(await axeViolations(p), []);
     assert.deepEqual(await audit.cspViolations(), []);
   } finally {
     await audit.close();
