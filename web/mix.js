@@ -150,7 +150,8 @@ export function setupMix({ wasm, model, presets }) {
     body.replaceChildren(...rows.map((r) => r.tr));
     table.hidden = list.length === 0;
     note.textContent = list.length
-      ? `${list.length} stream${list.length > 1 ? "s" : ""}: the plot shows their total (solid) and each stream dashed; the flow and axles boxes above are not used.`
+      ? `${list.length} stream${list.length > 1 ? "s" : ""}: the plot, its readouts and the CSV show their total (solid) and each stream dashed; the flow and axles boxes above are not used. ` +
+        "The panels below (the chain, one-third-octave bands, band RMS against distance, time statistics, the percentile band) still show the sliders' single stream."
       : "No mix: one stream, the sliders' vehicle at the flow above.";
   }
 
