@@ -41,6 +41,7 @@ export function setupLink({ model, keys, defaults, railDefaults, limits, onPaste
         axles: s.axles,
         vary: s.vary,
         sim: s.sim,
+        mix: shown.state.mix,
         pins: s.pins.map((p) => p.params),
         pinRails: s.pins.map((p) => p.railway),
         mode: shown.state.mode,

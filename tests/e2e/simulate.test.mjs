@@ -22,18 +22,10 @@ after(async () => {
   await session?.close();
 });
 
-const HINTS = ["band-hint", "sim-road-hint", "sim-record-hint", "sim-spectrum-hint"];
+const HINTS = ["sim-road-hint", "sim-record-hint", "sim-spectrum-hint"];
 
 test("the empty plot boxes say what will be drawn in them", async () => {
   for (const id of HINTS) assert.equal(await page.isVisible(`#${id}`), true, `${id} shown before anything is drawn`);
-  assert.match(await page.textContent("#band-hint"), /Add a range above to see the band/);
-  // a range: the band is drawn and its hint goes; removing the range brings it back
-  await page.click("#vary-add");
-  await page.waitForFunction(() => document.getElementById("band-status").dataset.state === "done", null, { timeout: 60000 });
-  assert.equal(await page.isVisible("#band-hint"), false, "the band's hint is hidden once drawn");
-  assert.ok((await distinctColours(page, "band-plot")) > 5);
-  await page.click(".vary-row .vary-remove");
-  await page.waitForFunction(() => !document.getElementById("band-hint").hidden, null, { timeout: 10000 });
 });
 
 test("a bad setting is named at its box and nothing is run", async () => {

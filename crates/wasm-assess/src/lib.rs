@@ -10,8 +10,7 @@
 //!   criterion;
 //! * [`sensitivities`], [`uncertainty_band`], [`simulate_batch`]: the elasticities, the
 //!   percentile band and the realisations of the random traffic process, with
-//!   [`draw_uncertainty_band`], [`draw_simulation`] and [`periodogram_chi2_band`] for their
-//!   plots.
+//!   [`draw_simulation`] and [`periodogram_chi2_band`] for the simulation's plots.
 //!
 //! The page runs the computations in module workers (`web/decide-worker.js`,
 //! `web/uncertain-worker.js`). It holds no physics: that is the engine's (`assess::stats`,
@@ -34,8 +33,7 @@ use wasm_bindgen::prelude::*;
 
 pub use decide::solve_criterion;
 pub use uncertain::{
-    draw_simulation, draw_uncertainty_band, periodogram_chi2_band, sensitivities, simulate_batch,
-    uncertainty_band,
+    draw_simulation, periodogram_chi2_band, sensitivities, simulate_batch, uncertainty_band,
 };
 
 /// The decision panels' view of the main plot: its state as drawn ([`Assess::set_state`]),

@@ -2,11 +2,11 @@
 //! every parameter ([`sensitivities`]), the percentile band of the prediction when inputs are
 //! ranges ([`uncertainty_band`]) and realisations of the random traffic process itself
 //! ([`simulate_batch`]). The page calls the computations from a module worker
-//! (`web/uncertain-worker.js`); the band is drawn on the main thread
-//! ([`draw_uncertainty_band`]), the simulation in the worker on `OffscreenCanvas`es
-//! ([`draw_simulation`]: plotting only, which on the page's thread made tasks of up to
-//! 150 ms). The physics is the
-//! engine's (`assess::uncertainty`, `model::simulation`).
+//! (`web/uncertain-worker.js`); the band is handed to the core explorer, which shades it
+//! behind the main curve (`Explorer.set_band`); the simulation is drawn in the worker on
+//! `OffscreenCanvas`es ([`draw_simulation`]: plotting only, which on the page's thread made
+//! tasks of up to 150 ms). The physics is the engine's (`assess::uncertainty`,
+//! `model::simulation`).
 
 use groundvib_engine::criteria::Criterion;
 use groundvib_engine::format::sig4;
@@ -16,7 +16,7 @@ use groundvib_engine::uncertainty::{elasticities, percentile_band, Percentiles, 
 use groundvib_engine::{Convention, Error, FrequencyGrid, Method, Model, Quantity};
 use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
-use web_sys::{HtmlCanvasElement, OffscreenCanvas};
+use web_sys::OffscreenCanvas;
 
 use groundvib_wasm_shared::convert::{
     self, canvas_error, option_error, params_from_js, to_js_error,
@@ -276,19 +276,6 @@ pub fn uncertainty_band(
     }))
 }
 
-/// A band's answer as the page hands it back for drawing.
-#[derive(Deserialize)]
-struct BandPlot {
-    frequency_hz: Vec<f64>,
-    p10: Vec<f64>,
-    p50: Vec<f64>,
-    p90: Vec<f64>,
-    curve: Vec<f64>,
-    unit: String,
-    quantity: Quantity,
-    samples: usize,
-}
-
 /// A line of `(f, y)` pairs.
 fn line(
     label: String,
@@ -305,72 +292,6 @@ fn line(
         width,
         points: f.iter().copied().zip(y.iter().copied()).collect(),
     }
-}
-
-/// Draw the answer of [`uncertainty_band`] on `canvas` at device-pixel ratio `dpr`: the
-/// p10 and p90 as thin lines bounding the band, the p50 dashed and the curve at the
-/// parameters themselves. Returns the plot's text alternative.
-///
-/// # Errors
-/// A JS `Error`: `band` for an answer that is not one, `canvas`.
-#[wasm_bindgen]
-pub fn draw_uncertainty_band(
-    canvas: HtmlCanvasElement,
-    band: JsValue,
-    dpr: f64,
-) -> Result<String, JsValue> {
-    let b: BandPlot = read(band, "band")?;
-    let f = &b.frequency_hz;
-    if f.len() < 2 {
-        return Err(to_js_error(option_error("band", "no frequencies".into())));
-    }
-    let unit = b.unit.replace("^2", "²");
-    let mut s = Small::new(
-        &format!(
-            "Percentile band of the {} PSD ({} samples)",
-            b.quantity.name(),
-            b.samples
-        ),
-        "Frequency (Hz)",
-        &format!("PSD ({unit})"),
-        (f[0], f[f.len() - 1]),
-    );
-    s.dpr = clamp_dpr(dpr);
-    s.legend = Legend::Above;
-    s.lines
-        .push(line("p90".into(), small::SKY, Dash::Solid, 1.2, f, &b.p90));
-    s.lines
-        .push(line("p10".into(), small::SKY, Dash::Solid, 1.2, f, &b.p10));
-    s.lines.push(line(
-        "p50".into(),
-        small::VERMILLION,
-        Dash::Dashed,
-        1.8,
-        f,
-        &b.p50,
-    ));
-    s.lines.push(line(
-        "the curve at the parameters".into(),
-        small::BLUE,
-        Dash::Solid,
-        2.0,
-        f,
-        &b.curve,
-    ));
-    small::draw(&canvas, &s).map_err(canvas_error)?;
-    let mid = f.len() / 2;
-    Ok(format!(
-        "Percentile band of the {} PSD from {} to {} Hz over {} samples: at {} Hz the 10th, 50th and 90th percentiles are {}, {} and {} {unit}, the curve at the parameters {} {unit}.",
-        b.quantity.name(),
-        sig4(f[0]),
-        sig4(f[f.len() - 1]),
-        b.samples,
-        sig4(f[mid]),
-        sig4(b.p10[mid]),
-        sig4(b.p50[mid]),
-        sig4(b.p90[mid]),
-        sig4(b.curve[mid]),
-    ))
 }
 
 /// What [`simulate_batch`] is asked.
