@@ -12,7 +12,7 @@
 // busy worker is ended and started again). When the state changes the band on the plot is
 // marked stale (drawn faded, "updating" in the legend) until the new one arrives.
 // The simulation of the traffic process itself lives in web/simulate.js.
-import { fmt } from "./format.js";
+import { fmt, prettyUnit } from "./format.js";
 import { numberBox } from "./commit.js";
 
 /** The pause after the last change before the panel and the band are computed again, ms. */
@@ -181,7 +181,44 @@ export function setupUncertain(wasm, ctx) {
       say(`The band was not drawn: ${words.plain(e)}`, "error");
     }
   }
-  const keyOf = (d) => JSON.stringify([d.params, d.railway, d.state.quantity, d.state.spectrum, d.band, vary()]);
+  /** The criteria ticked in the bands panel: their margins get percentiles too. */
+  const criteriaIds = () => [...document.querySelectorAll("#criteria-list input[type=checkbox]:checked")].map((b) => b.value);
+  const keyOf = (d) => JSON.stringify([d.params, d.railway, d.state.quantity, d.state.spectrum, d.band, vary(), criteriaIds()]);
+  const statsTable = $("band-stats");
+  const statsHint = $("band-stats-hint");
+  /** The band RMS, the VdB and the ticked criteria's margins over the samples (or none). */
+  function showStats(band) {
+    statsTable.hidden = !band;
+    statsHint.hidden = !band || band.margins.length > 0;
+    if (!band) return;
+    $("band-stats-caption").textContent = `Percentiles over the ${band.samples} samples, over the plotted band ${fmt(band.frequency_hz[0])}–${fmt(band.frequency_hz[band.frequency_hz.length - 1])} Hz`;
+    const u = prettyUnit(band.rms_unit);
+    const rows = [
+      [`Band RMS of the ${band.quantity} (${u})`, band.rms, "rms"],
+      ["Overall velocity level (VdB re 1 µin/s)", band.vdb, "vdb", 1],
+      ...band.margins.map((m) => [`Margin to ${m.label} (dB; above 0: exceeded)`, m, `margin-${m.id}`, 2]),
+    ];
+    statsTable.tBodies[0].replaceChildren(
+      ...rows.map(([label, p, key, digits]) => {
+        const tr = document.createElement("tr");
+        tr.dataset.key = key;
+        const th = document.createElement("th");
+        th.scope = "row";
+        th.textContent = label;
+        tr.append(th);
+        for (const q of ["p10", "p50", "p90"]) {
+          const td = document.createElement("td");
+          td.textContent = digits === undefined ? fmt(p[q]) : p[q].toFixed(digits);
+          td.dataset.value = String(p[q]);
+          tr.append(td);
+        }
+        return tr;
+      }),
+    );
+  }
+  // Ticking a criterion in the bands panel asks for its margins (a new band).
+  const critList = $("criteria-list");
+  if (critList) critList.addEventListener("change", () => rows.length && schedule());
   // A change of what the band depends on: the band on the plot is marked stale (the next
   // drawing shows it faded) and any computation of it stops, so it costs the live redraw nothing.
   model.onChange(({ changed }) => {
@@ -367,6 +404,7 @@ export function setupUncertain(wasm, ctx) {
         : "Add a parameter's range for a percentile band.";
       bandStatus.dataset.state = rows.length ? "off" : "";
       if (lastBand || bandKey) plotBand(null);
+      showStats(null);
       lastBand = null;
       bandKey = null;
       say(rows.length ? "No band with a vehicle mix." : "", rows.length ? "off" : "");
@@ -389,6 +427,7 @@ export function setupUncertain(wasm, ctx) {
       spectrum: d.state.spectrum,
       band: d.band,
       points: BAND_POINTS,
+      criteria: criteriaIds(),
     };
     bandStatus.textContent = `Computing the band over ${samples} samples…`;
     bandStatus.dataset.state = "busy";
@@ -406,12 +445,14 @@ export function setupUncertain(wasm, ctx) {
         lastBand = null;
         bandKey = null;
         plotBand(null);
+        showStats(null);
         say(`No band: ${bandError.textContent}`, "error");
         return;
       }
       lastBand = msg.result;
       bandKey = key;
       plotBand(lastBand);
+      showStats(lastBand);
       bandStatus.textContent = `Band of ${request.samples} samples ready (seed ${request.seed}).`;
       bandStatus.dataset.state = "done";
       say(`Band of ${samples} samples shaded behind the curve.`, "done");

@@ -97,3 +97,47 @@ test("band: shaded behind the main curve with a legend entry, stale after a slid
   assert.ok(gone.filter(white).length >= gone.length * 0.6, `after removing: ${JSON.stringify(gone.slice(0, 6))}`);
   assert.ok(await page.isHidden("#plot-band-status"));
 });
+
+test("band: the percentiles of the band RMS, the VdB and the ticked criteria's margins; with LO = HI they are the bands panel's values", async () => {
+  await page.click("#bands > summary");
+  await settle(page);
+  const box = await page.$('#criteria-list input[type=checkbox][value="vc-e"]');
+  if (!(await box.isChecked())) await box.check();
+  await page.click("#vary-add"); // soil damping
+  const key = await page.inputValue(".vary-row select");
+  const value = await page.evaluate((k) => window.groundvibExplorer.params()[k], key);
+  await commit(page, ".vary-row .vary-lo", String(value));
+  await commit(page, ".vary-row .vary-hi", String(value));
+  await page.waitForFunction(() => {
+    const t = document.getElementById("band-stats");
+    return !t.hidden && t.querySelector('tr[data-key="margin-vc-e"]');
+  }, null, { timeout: 60000 });
+  await settle(page);
+  const rows = await page.$$eval("#band-stats tbody tr", (trs) =>
+    trs.map((tr) => ({ key: tr.dataset.key, label: tr.cells[0].textContent, p: [...tr.cells].slice(1).map((c) => Number(c.dataset.value)) })),
+  );
+  const ticked = await page.$$eval("#criteria-list input:checked", (b) => b.map((x) => `margin-${x.value}`));
+  assert.deepEqual(rows.map((r) => r.key), ["rms", "vdb", ...ticked], "the RMS, the VdB, then each ticked criterion");
+  assert.match(rows[0].label, /^Band RMS of the acceleration \(m\/s²\)$/, "the plotted quantity, with its unit");
+  const vce = rows.find((r) => r.key === "margin-vc-e");
+  assert.match(vce.label, /^Margin to VC-E/);
+  for (const r of rows) assert.ok(r.p[0] === r.p[1] && r.p[1] === r.p[2], `LO = HI: one value, ${JSON.stringify(r)}`);
+  // the bands panel's own overall level and VC-E margin (printed to 0.1 dB)
+  const total = await page.textContent("#bands-total");
+  const vdb = Number(total.match(/= ([\d.-]+) VdB re 1 µin\/s/)[1]);
+  assert.ok(Math.abs(rows[1].p[1] - vdb) <= 0.1, `VdB: band ${rows[1].p[1]}, bands panel ${vdb}`);
+  const li = await page.$$eval("#criteria-result li", (lis) => lis.map((l) => l.textContent).find((t) => t.startsWith("VC-E")));
+  const m = li.match(/is ([\d.]+) dB (above|below)/);
+  const margin = Number(m[1]) * (m[2] === "above" ? 1 : -1);
+  assert.ok(Math.abs(vce.p[1] - margin) <= 0.1, `margin: band ${vce.p[1]}, bands panel ${margin} (${li})`);
+  // a real range: p10 < p50 < p90 for the RMS
+  await commit(page, ".vary-row .vary-hi", String(value * 2));
+  await page.waitForFunction(() => {
+    const tr = document.querySelector('#band-stats tr[data-key="rms"]');
+    return tr && Number(tr.cells[1].dataset.value) < Number(tr.cells[3].dataset.value);
+  }, null, { timeout: 60000 });
+  const rms = await page.$$eval('#band-stats tr[data-key="rms"] td', (tds) => tds.map((td) => Number(td.dataset.value)));
+  assert.ok(rms[0] < rms[1] && rms[1] < rms[2], rms.join(" "));
+  await page.click(".vary-row .vary-remove");
+  await page.waitForFunction(() => document.getElementById("band-stats").hidden, null, { timeout: 10000 });
+});

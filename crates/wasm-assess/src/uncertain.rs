@@ -167,7 +167,7 @@ struct BandRequest {
 /// hi], points, criteria?: [id]}`: each varied parameter uniform (or log-uniform) over
 /// `lo..hi`, `samples` Latin-hypercube sets, `points` log-spaced frequencies over the band.
 /// Returns `{frequency_hz, p10, p50, p90, mean, curve, unit, quantity, rms: {p10, p50, p90,
-/// mean}, vdb: {…}, margins: [{id, label, p10, p50, p90, mean}], samples, seed}` (`curve`: the
+/// mean}, rms_unit, vdb: {…}, margins: [{id, label, p10, p50, p90, mean}], samples, seed}` (`curve`: the
 /// PSD at `params` itself; `rms` of the quantity and `vdb`, the overall velocity level re
 /// 1 µin/s, over the band; `margins` in dB, positive = exceeded, one per criterion asked for).
 ///
@@ -238,6 +238,8 @@ pub fn uncertainty_band(
         unit: String,
         quantity: Quantity,
         rms: Percentiles,
+        /// The unit of `rms` (the quantity's, e.g. `m/s^2`).
+        rms_unit: &'static str,
         vdb: Percentiles,
         margins: Vec<MarginJs>,
         samples: usize,
@@ -261,6 +263,7 @@ pub fn uncertainty_band(
         unit: b.unit.clone(),
         quantity: req.quantity,
         rms: b.rms,
+        rms_unit: req.quantity.unit(),
         vdb: b.vdb,
         margins: criteria
             .iter()
