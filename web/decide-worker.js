@@ -6,7 +6,8 @@
 //   time_stats({state, duration_s, size: [w, h]}) → {out, bitmap}: the statistics and their
 //                                                   plot, drawn here on an OffscreenCanvas;
 //   report({state, criteria, duration_s})          → the summary's content.
-// `state` is the main plot as drawn ({params, options, frequency_hz, psd}); every call carries
+// `state` is the main plot as drawn ({params, options, frequency_hz, psd, mix}: with a vehicle
+// mix, its streams, whose total the statistics and the summary describe); every call carries
 // it, so calls may come in any order. The page (web/decide.js) starts one worker for the
 // solver and one for the rest, and drops answers that a newer request has overtaken.
 import init, { Assess, solve_criterion } from "./groundvib-assess.js";
@@ -17,7 +18,7 @@ let assess = null;
 
 function setState(s) {
   if (!assess) assess = new Assess();
-  assess.set_state(s.params, s.options, s.frequency_hz, s.psd);
+  assess.set_state(s.params, s.options, s.frequency_hz, s.psd, s.mix || null);
 }
 
 serve(ready, {

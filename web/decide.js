@@ -18,6 +18,7 @@ import { numberBox } from "./commit.js";
 import { inRange, rangeWords } from "./words.js";
 import { fit } from "./limits.js";
 import { blit, plotState, startWorker } from "./worker-rpc.js";
+import { bindingStreams } from "./mix-link.js";
 
 /** The pause after the last change before the statistics are computed again, ms. */
 const PAUSE_MS = 150;
@@ -210,6 +211,14 @@ export function setupDecide(wasm, ctx) {
 
   solveRun.addEventListener("click", () => {
     const state = drawnState();
+    if (state.mode === "road" && state.mix && state.mix.length) {
+      // the solver varies one stream's speed, distance or flow: not a mix's
+      solveResult.textContent = "";
+      delete solveResult.dataset.status;
+      solveApply.hidden = true;
+      solveStatus.textContent = "Not solved: the solver works on one traffic stream, and a vehicle mix is set. Remove the mix's streams to solve for the sliders' stream.";
+      return;
+    }
     const summary = ctx.model.shown && ctx.model.shown.summary;
     const band = summary ? summary.band_hz : [0.5, 100];
     const request = { criterion: solveCrit.value, variable: solveFor.value, axles: axles(), band: [band[0], band[1]] };
@@ -304,7 +313,9 @@ export function setupDecide(wasm, ctx) {
   return {
     /** The main redraw drew a new curve: keep its state; compute the open panel once things pause. */
     draw(layer) {
-      drawn = plotState(explorer, layer);
+      // with a vehicle mix (road mode), the statistics and the summary are of its total
+      const mix = layer.state.mode === "road" && layer.state.mix && layer.state.mix.length ? bindingStreams(layer.state.mix) : null;
+      drawn = { ...plotState(explorer, layer), mix };
       if (panel.open) schedule();
     },
     /** The last time statistics shown, or null. */

@@ -151,7 +151,7 @@ export function setupMix({ wasm, model, presets }) {
     table.hidden = list.length === 0;
     note.textContent = list.length
       ? `${list.length} stream${list.length > 1 ? "s" : ""}: the plot, its readouts and the CSV show their total (solid) and each stream dashed; the flow and axles boxes above are not used. ` +
-        "The panels below (the chain, one-third-octave bands, band RMS against distance, time statistics, the percentile band) still show the sliders' single stream."
+        "The one-third-octave bands, the time statistics and the summary are of the total too; the chain and the band RMS against distance still show the sliders' single stream, the solver does not take a mix, and the percentile band is not drawn with one."
       : "No mix: one stream, the sliders' vehicle at the flow above.";
   }
 

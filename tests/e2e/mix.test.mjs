@@ -35,6 +35,7 @@ async function alone(preset, u0) {
   await commit(other, "#u0-number", String(u0));
   await settle(other);
   const c = await other.evaluate(() => window.groundvibExplorer.curve());
+  c.stats = await other.evaluate(() => window.groundvibPage.timeStats(60));
   await other.close();
   return c;
 }
@@ -73,6 +74,17 @@ test("mix: car + truck, the legend, the total is the sum of the streams alone, t
   }
   assert.ok(worst <= 1e-9, `total vs car + truck alone: worst relative difference ${worst}`);
   assert.ok(total.psd.some((y, i) => Math.abs(y / plain.psd[i] - 1) > 1e-3), "the mix changes the curve");
+  // the time statistics are of the total: the streams' mean squares (and moments) add
+  const stats = await page.evaluate(() => window.groundvibPage.timeStats(60));
+  const ms = car.stats.rms ** 2 + truck.stats.rms ** 2;
+  assert.ok(Math.abs(stats.rms ** 2 / ms - 1) < 1e-9, `RMS² of the mix ${stats.rms ** 2}, car + truck alone ${ms}`);
+  const m2 = car.stats.moments.m2 + truck.stats.moments.m2;
+  assert.ok(Math.abs(stats.moments.m2 / m2 - 1) < 1e-9, "m2 adds");
+  // the solver varies one stream: with a mix it says so instead of answering
+  await page.click("#bands > summary");
+  await page.click("#solve-run");
+  assert.match(await page.textContent("#solve-status"), /^Not solved: the solver works on one traffic stream, and a vehicle mix is set/);
+  await page.click("#bands > summary");
 
   // the CSV: the total first, then each stream; the header says what is plotted
   const [d] = await Promise.all([page.waitForEvent("download"), page.click("#export-csv")]);

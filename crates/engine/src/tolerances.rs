@@ -80,6 +80,9 @@ pub const TEST_H1_REL: f64 = 0.01;
 pub const TEST_COHERENCE_MIN: f64 = 0.99;
 /// Shear modulus of the paper's example (Pa, absolute).
 pub const TEST_G0_PA: f64 = 0.1e6;
+/// A vehicle mix's moments and band RMS (sums over the streams, each by adaptive quadrature)
+/// against the same integrals of the sampled total curve on a dense log grid (relative).
+pub const TEST_MIX_SUM_REL: f64 = 2e-3;
 /// Welch with a rectangular window and no overlap: `Σ G Δf` against the mean segment variance
 /// (relative; exact up to rounding).
 pub const TEST_WELCH_PARSEVAL_REL: f64 = 1e-10;

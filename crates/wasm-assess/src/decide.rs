@@ -150,7 +150,8 @@ fn ppv_of(t: &TimeStats, curve: &Curve, convention: Convention) -> PpvJs {
 #[wasm_bindgen]
 impl Assess {
     /// The time statistics of the plotted quantity over the plotted band (the spectral moments
-    /// by the engine's adaptive quadrature, `Model::moments`, as `groundvib stats`; then
+    /// by the engine's adaptive quadrature, `Model::moments`, as `groundvib stats`, or with a
+    /// vehicle mix the sums of its streams', `Mix::moments`; then
     /// `TimeStats`: Rice's rates, the irregularity factor, Vanmarcke's bandwidth, Davenport's
     /// expected maximum and its SD, the peak factor) over `duration_s` seconds, and a plot on
     /// `canvas` of the probability that a level is exceeded at least once in the duration
@@ -179,9 +180,10 @@ impl Assess {
         let f = &s.curve.frequency_hz;
         let band = (f[0], f[f.len() - 1].min(F_MAX_HZ));
         let key = format!(
-            "{:?}|{:?}|{q:?}|{band:?}",
+            "{:?}|{:?}|{:?}|{q:?}|{band:?}",
             s.model.params().values(),
-            s.railway
+            s.railway,
+            self.mix
         );
         let cached = MOMENTS.with(|m| {
             m.borrow()
@@ -192,7 +194,12 @@ impl Assess {
         let moments = match cached {
             Some(mo) => mo,
             None => {
-                let mo = s.model.moments(q, band.0, band.1).map_err(to_js_error)?;
+                // a mix: the total's moments, the sums of its streams'
+                let mo = match &self.mix {
+                    Some(mix) => mix.moments(q, band.0, band.1),
+                    None => s.model.moments(q, band.0, band.1),
+                }
+                .map_err(to_js_error)?;
                 MOMENTS.with(|m| *m.borrow_mut() = Some((key, mo)));
                 mo
             }
@@ -276,7 +283,8 @@ impl Assess {
         }))
     }
 
-    /// The content of a one-page summary of the current state (engine `assess::report`):
+    /// The content of a one-page summary of the current state (engine `assess::report`; with a
+    /// vehicle mix, `Report::build_mix`, of its total):
     /// the parameters with units, the one-third-octave velocity bands, the verdicts of the
     /// criteria `criteria` (ids), the overall level, the velocity's time statistics over
     /// `duration_s` and the caveats, over the plotted band; with `ppv` (the velocity's
@@ -304,14 +312,17 @@ impl Assess {
         }
         let f = &s.curve.frequency_hz;
         let band = (f[0], f[f.len() - 1].min(F_MAX_HZ));
-        let r = Report::build(
-            &s.model,
-            s.model.params(),
-            s.railway.as_ref(),
-            &list,
-            band,
-            duration_s,
-        )
+        let r = match &self.mix {
+            Some(mix) => Report::build_mix(mix, s.model.params(), &list, band, duration_s),
+            None => Report::build(
+                &s.model,
+                s.model.params(),
+                s.railway.as_ref(),
+                &list,
+                band,
+                duration_s,
+            ),
+        }
         .map_err(to_js_error)?;
         #[derive(Serialize)]
         struct Out {

@@ -19,7 +19,7 @@
 //!
 //! ```js
 //! const a = new Assess();
-//! a.set_state(params, options, frequency_hz, psd); // the main plot as drawn
+//! a.set_state(params, options, frequency_hz, psd, null); // the main plot as drawn (no mix)
 //! const stats = a.time_stats(60, new OffscreenCanvas(600, 300));
 //! ```
 
@@ -28,7 +28,9 @@
 mod decide;
 mod uncertain;
 
+use groundvib_engine::mix::Mix;
 use groundvib_wasm_shared::drawn::Drawn;
+use groundvib_wasm_shared::mix::mix_from_js;
 use wasm_bindgen::prelude::*;
 
 pub use decide::solve_criterion;
@@ -42,6 +44,8 @@ pub use uncertain::{
 #[derive(Default)]
 pub struct Assess {
     state: Option<Drawn>,
+    /// The vehicle mix drawn (road mode), whose total the statistics and the summary are of.
+    mix: Option<Mix>,
 }
 
 #[wasm_bindgen]
@@ -50,24 +54,38 @@ impl Assess {
     #[wasm_bindgen(constructor)]
     pub fn new() -> Assess {
         console_error_panic_hook::set_once();
-        Assess { state: None }
+        Assess {
+            state: None,
+            mix: None,
+        }
     }
 
     /// The state to assess: `params` and `options` as drawn on the main plot (as for
     /// `Explorer.update`: `{quantity, spectrum, dpr, railway, ...}`) and the main curve as
-    /// computed (`frequency_hz`, `psd` in the options' quantity and convention).
+    /// computed (`frequency_hz`, `psd` in the options' quantity and convention), with the
+    /// vehicle mix drawn (`mix`: `[{preset, flow_per_hour, axles, label?, values?}]` as for
+    /// `Explorer.set_mix`; `null`, `undefined` or empty: none; ignored in railway mode), whose
+    /// total is then what the statistics and the summary describe.
     ///
     /// # Errors
-    /// A JS `Error` naming the bad key, or (key `curve`) for a curve of fewer than two
-    /// frequencies or arrays of different lengths; the state before is kept.
+    /// A JS `Error` naming the bad key (a stream's as `streams[i].<field>`), or (key `curve`)
+    /// for a curve of fewer than two frequencies or arrays of different lengths; the state
+    /// before is kept.
     pub fn set_state(
         &mut self,
         params: JsValue,
         options: JsValue,
         frequency_hz: Vec<f64>,
         psd: Vec<f64>,
+        mix: JsValue,
     ) -> Result<(), JsValue> {
-        self.state = Some(Drawn::from_js(&params, &options, frequency_hz, psd)?);
+        let drawn = Drawn::from_js(&params, &options, frequency_hz, psd)?;
+        let mix = match drawn.railway {
+            Some(_) => None,
+            None => mix_from_js(drawn.model.params(), &mix)?,
+        };
+        self.state = Some(drawn);
+        self.mix = mix;
         Ok(())
     }
 }

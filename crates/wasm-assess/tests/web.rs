@@ -29,6 +29,7 @@ fn drawn(ex: &mut Assess, params: &[(&str, JsValue)]) {
         velocity(),
         f64s(&get(&c, "frequency_hz")),
         f64s(&get(&c, "psd")),
+        JsValue::NULL,
     )
     .unwrap();
 }
@@ -43,7 +44,7 @@ fn time_stats_name_a_bad_duration_and_never_panic() {
     );
     // a state that is not one: named, and the view keeps none
     let e = ex
-        .set_state(obj(&[]), velocity(), vec![1.0], vec![1.0])
+        .set_state(obj(&[]), velocity(), vec![1.0], vec![1.0], JsValue::NULL)
         .unwrap_err();
     assert_eq!(error_key(&e).as_deref(), Some("curve"));
     let e = ex
@@ -52,6 +53,7 @@ fn time_stats_name_a_bad_duration_and_never_panic() {
             velocity(),
             vec![1.0, 2.0],
             vec![1.0, 1.0],
+            JsValue::NULL,
         )
         .unwrap_err();
     assert_eq!(error_key(&e).as_deref(), Some("v"));
@@ -319,4 +321,94 @@ fn uncertainty_binding_answers_and_names_bad_ranges() {
     }
     let e = simulate_batch(obj(&[]), obj(&[]), sim(&[])).unwrap_err();
     assert_eq!(error_key(&e).as_deref(), Some("railway"));
+}
+
+/// A stream `{preset, flow_per_hour, axles}`.
+fn stream(preset: &str, flow: f64, axles: f64) -> JsValue {
+    obj(&[
+        ("preset", preset.into()),
+        ("flow_per_hour", flow.into()),
+        ("axles", axles.into()),
+    ])
+}
+
+#[wasm_bindgen_test]
+fn with_a_mix_the_statistics_and_the_summary_are_of_the_total() {
+    use groundvib_engine::mix::{Mix, StreamSpec};
+    use groundvib_engine::{Params, Quantity};
+    let mut main = Explorer::new(canvas());
+    let streams: JsValue =
+        js_sys::Array::of2(&stream("car", 1200.0, 2.0), &stream("truck", 150.0, 5.0)).into();
+    main.set_mix(streams.clone()).unwrap();
+    main.update(obj(&[]), velocity()).unwrap();
+    let c = main.curve();
+    let mut ex = Assess::new();
+    ex.set_state(
+        obj(&[]),
+        velocity(),
+        f64s(&get(&c, "frequency_hz")),
+        f64s(&get(&c, "psd")),
+        streams.clone(),
+    )
+    .unwrap();
+    let s = ex.time_stats(60.0, off()).unwrap();
+    // the engine's mix, built apart: its moments are the sums of the streams'
+    let spec = |preset: &str, flow: f64, axles: f64| StreamSpec {
+        label: None,
+        preset: Some(preset.into()),
+        values: vec![],
+        flow_per_hour: flow,
+        axles,
+    };
+    let mix = Mix::new(
+        &Params::paper(),
+        &[spec("car", 1200.0, 2.0), spec("truck", 150.0, 5.0)],
+    )
+    .unwrap();
+    let f = f64s(&get(&c, "frequency_hz"));
+    let m0: f64 = mix
+        .models()
+        .iter()
+        .map(|m| {
+            m.moments(Quantity::Velocity, f[0], f[f.len() - 1])
+                .unwrap()
+                .m0
+        })
+        .sum();
+    let rms = num(&s, "rms");
+    assert!(
+        (rms / m0.sqrt() - 1.0).abs() < 1e-12,
+        "{rms} vs √Σm0 {}",
+        m0.sqrt()
+    );
+    let r = ex.report(js_sys::Array::of1(&"vc-e".into()), 60.0).unwrap();
+    let caveats: Vec<String> = js_sys::Array::from(&get(&r, "caveats"))
+        .iter()
+        .filter_map(|c| c.as_string())
+        .collect();
+    assert!(
+        caveats
+            .iter()
+            .any(|c| c.contains("2 independent streams (car, truck)")),
+        "{caveats:?}"
+    );
+    // without the mix: the sliders' one stream (the paper's), another value
+    drawn(&mut ex, &[]);
+    let single = num(&ex.time_stats(60.0, off()).unwrap(), "rms");
+    let paper = Params::paper();
+    let want = groundvib_engine::Model::new(&paper)
+        .moments(Quantity::Velocity, f[0], f[f.len() - 1])
+        .unwrap()
+        .m0
+        .sqrt();
+    assert!(
+        (single / want - 1.0).abs() < 1e-12 && (single / rms - 1.0).abs() > 1e-3,
+        "{single} {want} {rms}"
+    );
+    // a bad stream is named
+    let bad: JsValue = js_sys::Array::of1(&stream("car", -3.0, 2.0)).into();
+    let e = ex
+        .set_state(obj(&[]), velocity(), f, f64s(&get(&c, "psd")), bad)
+        .unwrap_err();
+    assert_eq!(error_key(&e).as_deref(), Some("streams[0].flow_per_hour"));
 }

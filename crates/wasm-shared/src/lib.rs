@@ -17,6 +17,7 @@ pub mod convert;
 pub mod drawn;
 pub mod limits;
 pub mod measured_options;
+pub mod mix;
 pub mod options;
 pub mod overlay;
 pub mod plot;

@@ -7,49 +7,15 @@ use groundvib_engine::format::sig4;
 use groundvib_engine::mix::{Mix, StreamSpec, MAX_STREAMS};
 use groundvib_engine::{Curve, Params};
 use groundvib_wasm_shared::convert::{self, option_error, params_from_js, to_js_error};
+use groundvib_wasm_shared::mix::specs_from_js;
 use groundvib_wasm_shared::plot::{self, Role, Series};
 use groundvib_wasm_shared::small::Dash;
 use groundvib_wasm_shared::Options;
-use serde::{Deserialize, Serialize};
-use std::collections::BTreeMap;
+use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 use crate::compute::{Item, Part};
 use crate::Explorer;
-
-/// One stream as the page gives it: `{preset, flow_per_hour, axles, label?, values?}` (the
-/// keys of a `groundvib psd --mix` file's streams).
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct StreamJs {
-    #[serde(default)]
-    label: Option<String>,
-    #[serde(default)]
-    preset: Option<String>,
-    #[serde(default)]
-    values: BTreeMap<String, f64>,
-    flow_per_hour: f64,
-    /// Axles per vehicle (2 when not given, as in a mix file).
-    #[serde(default = "two_axles")]
-    axles: f64,
-}
-
-/// The axles of a stream that does not say (as `groundvib psd --mix`).
-fn two_axles() -> f64 {
-    2.0
-}
-
-impl From<StreamJs> for StreamSpec {
-    fn from(s: StreamJs) -> Self {
-        StreamSpec {
-            label: s.label,
-            preset: s.preset,
-            values: s.values.into_iter().collect(),
-            flow_per_hour: s.flow_per_hour,
-            axles: s.axles,
-        }
-    }
-}
 
 /// A validated stream for the page: its label, axle spacing and complete parameters.
 #[derive(Serialize)]
@@ -59,23 +25,6 @@ struct StreamOut<'a> {
     flow_per_hour: f64,
     axles: f64,
     params: &'a groundvib_engine::RawParams,
-}
-
-/// Read a list of streams from JS (`null`/`undefined`: none).
-///
-/// # Errors
-/// A JS `Error` (key `streams`) for a value that is not a list of stream objects.
-fn specs_from_js(streams: &JsValue) -> Result<Vec<StreamSpec>, JsValue> {
-    if streams.is_null() || streams.is_undefined() {
-        return Ok(Vec::new());
-    }
-    let list: Vec<StreamJs> = serde_wasm_bindgen::from_value(streams.clone()).map_err(|e| {
-        to_js_error(option_error(
-            "streams",
-            format!("expected a list of {{preset, flow_per_hour, axles}}: {e}"),
-        ))
-    })?;
-    Ok(list.into_iter().map(StreamSpec::from).collect())
 }
 
 /// Validate a vehicle mix `streams` (`[{preset, flow_per_hour, axles, label?, values?}]`,

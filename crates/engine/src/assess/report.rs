@@ -5,13 +5,16 @@
 
 use serde::Serialize;
 
-use crate::assess::bands::{model_band_rms, velocity_level_db, V_REF_ISO_M_S, V_REF_VDB_M_S};
+use crate::assess::bands::{
+    model_band_rms, velocity_level_db, BandRms, V_REF_ISO_M_S, V_REF_VDB_M_S,
+};
 use crate::assess::criteria::Criterion;
 use crate::assess::solve::criterion_margin;
-use crate::assess::stats::TimeStats;
+use crate::assess::stats::{Moments, TimeStats};
 use crate::error::Error;
 use crate::format::sig4;
 use crate::model::ground::Model;
+use crate::model::mix::Mix;
 use crate::model::railway::RailwayConfig;
 use crate::params::{Params, SPECS};
 use crate::spectrum::Quantity;
@@ -130,6 +133,61 @@ impl Report {
         let bands = model_band_rms(model, Quantity::Velocity, band.0, band.1)?;
         let overall = model.band_rms(Quantity::Velocity, band.0, band.1)?;
         let moments = model.moments(Quantity::Velocity, band.0, band.1)?;
+        Self::assemble(
+            params,
+            railway,
+            criteria,
+            band,
+            duration_s,
+            (bands, overall, moments),
+            None,
+        )
+    }
+
+    /// The report of a vehicle mix's total (on the road, soil, speed and receiver of `params`):
+    /// its bands, overall level and moments are the sums over the independent streams
+    /// ([`Mix::third_octave_rms`], [`Mix::band_rms`], [`Mix::moments`]); the caveats name the
+    /// streams.
+    ///
+    /// # Errors
+    /// As [`Report::build`].
+    pub fn build_mix(
+        mix: &Mix,
+        params: &Params,
+        criteria: &[&Criterion],
+        band: (f64, f64),
+        duration_s: f64,
+    ) -> Result<Self, Error> {
+        let bands = mix.third_octave_rms(Quantity::Velocity, band.0, band.1)?;
+        let overall = mix.band_rms(Quantity::Velocity, band.0, band.1)?;
+        let moments = mix.moments(Quantity::Velocity, band.0, band.1)?;
+        let names: Vec<&str> = mix.streams().iter().map(|s| s.label.as_str()).collect();
+        let note = format!(
+            "A vehicle mix of {} independent streams ({}): the bands, the verdicts and the statistics are of their total; the parameters listed are the shared ones, with the sliders' vehicle.",
+            names.len(),
+            names.join(", ")
+        );
+        Self::assemble(
+            params,
+            None,
+            criteria,
+            band,
+            duration_s,
+            (bands, overall, moments),
+            Some(note),
+        )
+    }
+
+    /// The report from the velocity's bands, overall RMS and moments over `band`.
+    fn assemble(
+        params: &Params,
+        railway: Option<&RailwayConfig>,
+        criteria: &[&Criterion],
+        band: (f64, f64),
+        duration_s: f64,
+        (bands, overall, moments): (Vec<BandRms>, f64, Moments),
+        note: Option<String>,
+    ) -> Result<Self, Error> {
         let stats = TimeStats::new(&moments, duration_s)?;
         let values = params.values();
         let parameters = SPECS
@@ -168,6 +226,7 @@ impl Report {
         if railway.is_some() {
             caveats.push(RAILWAY_CAVEAT.to_owned());
         }
+        caveats.extend(note);
         caveats.extend(STANDING_CAVEATS.iter().map(|s| (*s).to_owned()));
         Ok(Self {
             version: env!("CARGO_PKG_VERSION"),

@@ -6,6 +6,8 @@
 //! is the sum of the streams' ground PSDs, each computed with its own vehicle and its own mean
 //! axle spacing `u0 = v·3600/(flow·axles)` (eq. 9) on the common road, soil and receiver.
 
+use crate::assess::bands::{model_band_rms, BandRms};
+use crate::assess::stats::Moments;
 use crate::error::Error;
 use crate::model::ground::{Method, Model};
 use crate::model::traffic::axle_spacing_from_flow;
@@ -155,6 +157,77 @@ impl Mix {
             .collect();
         let total = total(&parts).expect("a mix has at least one stream");
         (total, parts)
+    }
+}
+
+impl Mix {
+    /// The streams' models, in order.
+    pub fn models(&self) -> Vec<Model> {
+        self.streams.iter().map(|s| Model::new(&s.params)).collect()
+    }
+
+    /// The spectral moments of the total's `quantity` over `[f_lo, f_hi]` Hz: the sums of the
+    /// streams' ([`Model::moments`]). Independent streams add their PSDs, and a moment is
+    /// linear in the PSD.
+    ///
+    /// # Errors
+    /// As [`Model::moments`].
+    pub fn moments(&self, quantity: Quantity, f_lo: f64, f_hi: f64) -> Result<Moments, Error> {
+        let mut sum = Moments {
+            m0: 0.0,
+            m1: 0.0,
+            m2: 0.0,
+            m4: 0.0,
+            band_hz: (f_lo, f_hi),
+        };
+        for m in self.models() {
+            let k = m.moments(quantity, f_lo, f_hi)?;
+            sum.m0 += k.m0;
+            sum.m1 += k.m1;
+            sum.m2 += k.m2;
+            sum.m4 += k.m4;
+        }
+        Ok(sum)
+    }
+
+    /// The RMS of the total's `quantity` over `[f_lo, f_hi]` Hz: `√Σ rms²` of the streams'
+    /// ([`Model::band_rms`]; mean squares of independent streams add).
+    ///
+    /// # Errors
+    /// As [`Model::band_rms`].
+    pub fn band_rms(&self, quantity: Quantity, f_lo: f64, f_hi: f64) -> Result<f64, Error> {
+        let mut ms = 0.0;
+        for m in self.models() {
+            ms += m.band_rms(quantity, f_lo, f_hi)?.powi(2);
+        }
+        Ok(ms.sqrt())
+    }
+
+    /// The total's one-third-octave band RMS in the bands of `[f_lo, f_hi]`: per band `√Σ rms²`
+    /// of the streams' ([`model_band_rms`]).
+    ///
+    /// # Errors
+    /// As [`model_band_rms`].
+    pub fn third_octave_rms(
+        &self,
+        quantity: Quantity,
+        f_lo: f64,
+        f_hi: f64,
+    ) -> Result<Vec<BandRms>, Error> {
+        let mut out: Option<Vec<BandRms>> = None;
+        for m in self.models() {
+            let bands = model_band_rms(&m, quantity, f_lo, f_hi)?;
+            out = Some(match out {
+                None => bands,
+                Some(mut acc) => {
+                    for (a, b) in acc.iter_mut().zip(&bands) {
+                        a.rms = a.rms.hypot(b.rms);
+                    }
+                    acc
+                }
+            });
+        }
+        Ok(out.unwrap_or_default())
     }
 }
 

@@ -266,3 +266,89 @@ fn synthesised_records_cross_and_peak_as_predicted() {
         "fraction {frac} vs P {p} ± {se}"
     );
 }
+
+/// A vehicle mix's moments, band RMS and one-third-octave bands (sums over the independent
+/// streams) equal the same integrals of the mix's total curve, sampled densely and integrated
+/// apart (`Moments::from_curve`, `curve_band_rms`); its report is of that total.
+#[test]
+fn a_mix_adds_its_streams_moments_and_mean_squares() {
+    use groundvib_engine::assess::bands::curve_band_rms;
+    use groundvib_engine::criteria::Criterion;
+    use groundvib_engine::mix::{Mix, StreamSpec};
+    use groundvib_engine::report::Report;
+    use groundvib_engine::spectrum::FrequencyGrid;
+    use groundvib_engine::tolerances::TEST_MIX_SUM_REL;
+    use groundvib_engine::Method;
+    let spec = |preset: &str, flow: f64, axles: f64| StreamSpec {
+        label: None,
+        preset: Some(preset.into()),
+        values: vec![],
+        flow_per_hour: flow,
+        axles,
+    };
+    let p = Params::paper();
+    let mix = Mix::new(&p, &[spec("car", 1200.0, 2.0), spec("truck", 150.0, 5.0)]).unwrap();
+    let (lo, hi) = (0.5, 100.0);
+    let grid = FrequencyGrid::log_spaced(lo, hi, 6000).unwrap();
+    let (total, _) = mix.curves(
+        &grid,
+        Quantity::Velocity,
+        Convention::OneSidedHz,
+        Method::ClosedForm,
+    );
+    let m = mix.moments(Quantity::Velocity, lo, hi).unwrap();
+    let want = Moments::from_curve(&total, lo, hi);
+    for (got, want, k) in [
+        (m.m0, want.m0, 0),
+        (m.m1, want.m1, 1),
+        (m.m2, want.m2, 2),
+        (m.m4, want.m4, 4),
+    ] {
+        assert!(
+            rel(got, want) < TEST_MIX_SUM_REL,
+            "m{k}: {got} vs the total curve's {want}"
+        );
+    }
+    let rms = mix.band_rms(Quantity::Velocity, lo, hi).unwrap();
+    assert!(rel(rms, total.band_rms(lo, hi)) < TEST_MIX_SUM_REL);
+    assert!(rel(rms * rms, m.m0) < 1e-9, "RMS² = m0");
+    let bands = mix.third_octave_rms(Quantity::Velocity, lo, hi).unwrap();
+    let sampled = curve_band_rms(&total);
+    let mut compared = 0;
+    for b in &bands {
+        if let Some(s) = sampled.iter().find(|s| s.band.index == b.band.index) {
+            assert!(
+                rel(b.rms, s.rms) < TEST_MIX_SUM_REL,
+                "{} Hz: {} vs {}",
+                b.band.centre_hz,
+                b.rms,
+                s.rms
+            );
+            compared += 1;
+        }
+    }
+    assert!(compared >= 20, "{compared} bands compared");
+    let r = Report::build_mix(
+        &mix,
+        &p,
+        &[Criterion::by_id("vc-e").unwrap()],
+        (lo, hi),
+        60.0,
+    )
+    .unwrap();
+    assert!(rel(r.overall.velocity_rms, rms) < 1e-12);
+    assert!(rel(r.time_statistics.rms, m.m0.sqrt()) < 1e-12);
+    assert!(r
+        .caveats
+        .iter()
+        .any(|c| c.contains("2 independent streams (car, truck)")));
+    // more traffic, more vibration: the total exceeds each stream alone
+    for s in mix.streams() {
+        assert!(
+            Model::new(&s.params)
+                .band_rms(Quantity::Velocity, lo, hi)
+                .unwrap()
+                < rms
+        );
+    }
+}
