@@ -323,15 +323,6 @@ fn uncertainty_binding_answers_and_names_bad_ranges() {
     assert_eq!(error_key(&e).as_deref(), Some("railway"));
 }
 
-/// A stream `{preset, flow_per_hour, axles}`.
-fn stream(preset: &str, flow: f64, axles: f64) -> JsValue {
-    obj(&[
-        ("preset", preset.into()),
-        ("flow_per_hour", flow.into()),
-        ("axles", axles.into()),
-    ])
-}
-
 #[wasm_bindgen_test]
 fn with_a_mix_the_statistics_and_the_summary_are_of_the_total() {
     use groundvib_engine::mix::{Mix, StreamSpec};

@@ -5,49 +5,14 @@
 #![cfg(target_arch = "wasm32")]
 
 use groundvib_wasm::{compute_curve, defaults, validate, Explorer};
-use js_sys::{Object, Reflect};
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::*;
 
+#[path = "../../wasm-shared/tests/support/mod.rs"]
+mod support;
+use support::*;
+
 wasm_bindgen_test_configure!(run_in_browser);
-
-fn obj(pairs: &[(&str, JsValue)]) -> JsValue {
-    let o = Object::new();
-    for (k, v) in pairs {
-        Reflect::set(&o, &JsValue::from_str(k), v).unwrap();
-    }
-    o.into()
-}
-
-fn get(o: &JsValue, k: &str) -> JsValue {
-    Reflect::get(o, &JsValue::from_str(k)).unwrap()
-}
-
-fn error_key(e: &JsValue) -> Option<String> {
-    get(e, "key").as_string()
-}
-
-fn message(e: &JsValue) -> String {
-    e.dyn_ref::<js_sys::Error>()
-        .map(|e| String::from(e.message()))
-        .unwrap_or_default()
-}
-
-fn canvas() -> web_sys::HtmlCanvasElement {
-    let doc = web_sys::window().unwrap().document().unwrap();
-    let c: web_sys::HtmlCanvasElement = doc.create_element("canvas").unwrap().dyn_into().unwrap();
-    c.set_width(800);
-    c.set_height(500);
-    c
-}
-
-fn num(o: &JsValue, k: &str) -> f64 {
-    get(o, k).as_f64().unwrap_or(f64::NAN)
-}
-
-fn array_len(v: &JsValue) -> u32 {
-    js_sys::Array::from(v).length()
-}
 
 #[wasm_bindgen_test]
 fn partial_object_is_completed_with_defaults() {
@@ -368,16 +333,6 @@ fn criteria_and_road_classes_are_listed() {
 
 // ---- the compute-only surface of the workers ------------------------------------------------
 
-fn f64s(v: &JsValue) -> Vec<f64> {
-    if let Some(a) = v.dyn_ref::<js_sys::Float64Array>() {
-        return a.to_vec();
-    }
-    js_sys::Array::from(v)
-        .iter()
-        .map(|x| x.as_f64().unwrap())
-        .collect()
-}
-
 fn u32s(v: &JsValue) -> Vec<u32> {
     v.dyn_ref::<js_sys::Uint32Array>().unwrap().to_vec()
 }
@@ -556,14 +511,6 @@ fn plan_compute_and_show_draw_what_update_draws() {
         .show(obj(&[]), options, js_sys::Array::of1(&short))
         .unwrap_err();
     assert_eq!(error_key(&e).as_deref(), Some("results"));
-}
-
-fn stream(preset: &str, flow: f64, axles: f64) -> JsValue {
-    obj(&[
-        ("preset", preset.into()),
-        ("flow_per_hour", flow.into()),
-        ("axles", axles.into()),
-    ])
 }
 
 #[wasm_bindgen_test]

@@ -41,8 +41,11 @@ pub fn array_len(v: &JsValue) -> u32 {
     js_sys::Array::from(v).length()
 }
 
-/// The numbers of a JS array.
+/// The numbers of a JS array or `Float64Array`.
 pub fn f64s(v: &JsValue) -> Vec<f64> {
+    if let Some(a) = v.dyn_ref::<js_sys::Float64Array>() {
+        return a.to_vec();
+    }
     js_sys::Array::from(v)
         .iter()
         .map(|x| x.as_f64().unwrap_or(f64::NAN))
@@ -61,4 +64,13 @@ pub fn canvas() -> web_sys::HtmlCanvasElement {
 /// An 800 × 500 offscreen canvas (a worker's).
 pub fn off() -> web_sys::OffscreenCanvas {
     web_sys::OffscreenCanvas::new(800, 500).unwrap()
+}
+
+/// A stream of a vehicle mix `{preset, flow_per_hour, axles}`.
+pub fn stream(preset: &str, flow: f64, axles: f64) -> JsValue {
+    obj(&[
+        ("preset", preset.into()),
+        ("flow_per_hour", flow.into()),
+        ("axles", axles.into()),
+    ])
 }
