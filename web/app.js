@@ -1,7 +1,7 @@
 // groundvib explorer: the page's glue. The physics and the drawing live in the wasm modules
 // (crates/wasm, started by web/wasm.js: no inline script, see the Content-Security-Policy;
-// the teaching panels' and the measured data's modules load when first used, in their own
-// workers). The state is the page model (web/model.js); the redraw scheduler (web/redraw.js)
+// the panels below the plot are wired by web/panels.js once the first plot is drawn, and
+// their wasm modules load when first used, in their own workers). The state is the page model (web/model.js); the redraw scheduler (web/redraw.js)
 // computes through the backend (web/backend.js) in a pool of workers (web/pool.js) and draws
 // on this thread; each view module follows the model.
 import { coreModule, loadWasm } from "./wasm.js";
@@ -20,13 +20,7 @@ import { setupReadouts } from "./readouts.js";
 import { setupLink } from "./link.js";
 import { setupShare } from "./share-view.js";
 import { setupRailway } from "./railway.js";
-import { setupTeach } from "./teach.js";
-import { setupMeasured } from "./measured.js";
-import { setupDecide } from "./decide.js";
 import { setupTraffic } from "./traffic.js";
-import { setupSummary } from "./summary.js";
-import { setupUncertain } from "./uncertain.js";
-import { setupSimulate } from "./simulate.js";
 import { mixRefusal, setupMix } from "./mix.js";
 import { mixProblem } from "./mix-link.js";
 
@@ -154,17 +148,8 @@ function start(wasm) {
     railFields: PRESETS.railway_fields,
     bad: restored.bad,
   });
-  const teach = setupTeach(wasm, { explorer, model, redraw, defaults: DEFAULTS, words });
-  backend.addLayer(teach.draw);
-  const measured = setupMeasured(wasm, { explorer, model, redraw });
   const traffic = setupTraffic({ model, words, limits });
   setupMix({ wasm, model, presets: PRESETS.presets });
-  const decide = setupDecide(wasm, { explorer, model, redraw, words, axles: traffic.axles });
-  backend.addLayer(decide.draw);
-  setupSummary({ model, canvas, duration: decide.duration, report: decide.report, href: () => (link.write(), location.href), words });
-  const uncertain = setupUncertain(wasm, { model, words, specs, explorer, vary: model.get().vary });
-  backend.addLayer(uncertain.draw);
-  setupSimulate(wasm, { model, words, limits });
   if (embed) {
     document.body.classList.add("embed");
     for (const el of document.querySelectorAll("header, footer, main > section, .workbench > section:not(.plot):not(.controls)")) el.hidden = true;
@@ -202,7 +187,8 @@ function start(wasm) {
   // curve is computed in them.
   const workers = typeof Worker === "function" ? poolSize() : 0;
   let pool = null;
-  redraw.idle().then(() => {
+  const firstPlot = redraw.idle();
+  firstPlot.then(() => {
     if (workers === 0) return;
     try {
       pool = createPool(coreModule(), workers);
@@ -211,10 +197,33 @@ function start(wasm) {
       console.warn(`groundvib: no compute workers (${messageOf(e)}); computing on the page's thread`);
     }
   });
+  // The panels below the plot are fetched and wired once the first plot is drawn
+  // (web/panels.js): the first plot waits for none of their modules.
+  let panels = null;
+  const panelsReady = firstPlot
+    .then(() => import("./panels.js"))
+    .then((m) => {
+      panels = m.setupPanels(wasm, {
+        explorer,
+        model,
+        redraw,
+        backend,
+        words,
+        specs,
+        limits,
+        defaults: DEFAULTS,
+        canvas,
+        traffic,
+        href: () => (link.write(), location.href),
+      });
+      return panels;
+    });
+  panelsReady.catch((e) => console.warn(`groundvib: the panels did not start (${messageOf(e)})`));
   // A handle for the end-to-end tests and the bench (scripts/bench-page.mjs).
   window.groundvibPage = {
     /** Resolves when no curve, panel or measured-data call is waiting to be drawn. */
     async idle() {
+      const { teach } = await panelsReady;
       for (;;) {
         await redraw.idle();
         await teach.idle();
@@ -223,6 +232,8 @@ function start(wasm) {
         return;
       }
     },
+    /** Resolves when the panels below the plot are wired (after the first plot). */
+    panels: () => panelsReady.then(() => true),
     /** {requests, computed, drawn} of the redraw scheduler. */
     stats: () => redraw.stats(),
     /** The pool's size (0 without workers), whether it computes the curves yet, its last job's times. */
@@ -239,11 +250,14 @@ function start(wasm) {
       const main = plan.find((it) => it.part === "main");
       return wasm.compute_curve(main.params, main.options, 0, main.options.points);
     },
-    measured,
+    /** The measured-data panel's handle (null until the panels are wired). */
+    get measured() {
+      return panels && panels.measured;
+    },
     /** Promise of the time statistics of the state as drawn over `duration` s (the panel's worker). */
-    timeStats: (duration) => decide.timeStats(duration),
+    timeStats: async (duration) => (await panelsReady).decide.timeStats(duration),
     /** Promise of the engine's summary report of the state as drawn (criteria ids, duration s). */
-    report: (ids, duration) => decide.report(ids, duration),
+    report: async (ids, duration) => (await panelsReady).decide.report(ids, duration),
   };
 }
 

@@ -30,6 +30,7 @@ export function explorerBackend(explorer, { wasm, pool = null } = {}) {
   let workers = pool;
   let poolReady = false;
   const layers = [];
+  let lastLayer = null; // the arguments of the layers' last call
   // The integrand evaluations per frequency of the last main curve: each frequency's cost,
   // to balance the workers' blocks (a vehicle mode's neighbourhood costs more).
   let lastEvals = null;
@@ -109,10 +110,13 @@ export function explorerBackend(explorer, { wasm, pool = null } = {}) {
       return summary;
     },
     layers(result, summary) {
-      for (const layer of layers) layer({ state: result.state, options: result.drawnOptions || result.options, summary });
+      lastLayer = { state: result.state, options: result.drawnOptions || result.options, summary };
+      for (const layer of layers) layer(lastLayer);
     },
+    /** Add a layer; it is called at once with the drawing already on the plot, if any. */
     addLayer(fn) {
       layers.push(fn);
+      if (lastLayer) fn(lastLayer);
     },
     setPool: watchPool,
     /** The pool ({size, ...}) once started and ready, else null. */

@@ -56,9 +56,10 @@ function watchCsp() {
   });
 }
 
-/** Wait until the explorer has drawn its first curve. */
+/** Wait until the explorer has drawn its first curve and wired its panels (web/panels.js). */
 export async function waitReady(page) {
   await page.waitForFunction(() => document.getElementById("status").textContent.startsWith("Redrawn"));
+  await page.evaluate(() => (window.groundvibPage && window.groundvibPage.panels ? window.groundvibPage.panels() : null));
 }
 
 /**
