@@ -27,6 +27,8 @@ export function setupPanels(wasm, ctx) {
   setupSummary({ model, canvas, duration: decide.duration, report: decide.report, href: ctx.href, words });
   const uncertain = setupUncertain(wasm, { model, words, specs, explorer, vary: model.get().vary });
   backend.addLayer(uncertain.draw);
+  // "Vary" beside each parameter (not when embedded: the uncertainty panel is hidden there)
+  if (!document.body.classList.contains("embed")) uncertain.addVaryButtons(document.querySelectorAll("#sliders > [data-key], #other-params > [data-key]"));
   setupSimulate(wasm, { model, words, limits });
   return { teach, measured, decide, uncertain };
 }

@@ -358,16 +358,54 @@ export function setupUncertain(wasm, ctx) {
     rowsBox.replaceChildren(...items);
   }
 
+  /** A new range of parameter `key`: from 0.8 to 1.25 times its drawn value. */
+  function newRow(key) {
+    const x = model.get().params[key];
+    return { key, lo: Number((x * 0.8).toPrecision(4)), hi: Number((x * 1.25).toPrecision(4)), log: false };
+  }
   addButton.addEventListener("click", () => {
     const used = new Set(rows.map((r) => r.key));
     const key = ["damping", "v_r", "s_y0", "m1", "v", "a"].find((k) => specOf.has(k) && !used.has(k)) || specs[0].key;
-    const x = model.get().params[key];
-    rows.push({ key, lo: Number((x * 0.8).toPrecision(4)), hi: Number((x * 1.25).toPrecision(4)), log: false });
+    rows.push(newRow(key));
     renderRows();
     changed();
     const sel = rowsBox.querySelector(".vary-row:last-child select");
     if (sel) sel.focus();
   });
+
+  /**
+   * A "Vary" button beside each parameter (`hosts`: the controls' rows with `data-key`): it
+   * adds a range of that parameter here (or finds its row), opens the panel and puts the focus
+   * on the range's lower end.
+   */
+  function addVaryButtons(hosts) {
+    for (const host of hosts) {
+      const key = host.dataset.key;
+      if (!specOf.has(key) || host.querySelector(".vary-here")) continue;
+      const b = document.createElement("button");
+      b.type = "button";
+      b.className = "vary-here";
+      b.textContent = "Vary";
+      b.setAttribute("aria-label", `Vary ${label(key)}: give it a range in the uncertainty panel`);
+      b.addEventListener("click", () => {
+        let i = rows.findIndex((r) => r.key === key);
+        if (i < 0) {
+          rows.push(newRow(key));
+          renderRows();
+          changed();
+          i = rows.length - 1;
+        }
+        panel.open = true;
+        const row = rowsBox.querySelectorAll(".vary-row")[i];
+        const lo = row && row.querySelector(".vary-lo");
+        if (lo) {
+          row.scrollIntoView({ block: "nearest" });
+          lo.focus();
+        }
+      });
+      host.prepend(b); // on the label's line, at its end
+    }
+  }
 
   const whole = (min, max) => ({ test: (x) => Number.isInteger(x) && x >= min && x <= max, text: `A whole number from ${min} to ${max}` });
   const samplesInput = $("vary-samples");
@@ -495,6 +533,7 @@ export function setupUncertain(wasm, ctx) {
     vary,
     /** The last band (the worker's answer) or null. */
     band: () => lastBand,
+    addVaryButtons,
   };
   window.groundvibUncertain = api; // a handle for the console and the end-to-end tests
   return api;

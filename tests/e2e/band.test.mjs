@@ -141,3 +141,28 @@ test("band: the percentiles of the band RMS, the VdB and the ticked criteria's m
   await page.click(".vary-row .vary-remove");
   await page.waitForFunction(() => document.getElementById("band-stats").hidden, null, { timeout: 10000 });
 });
+
+test("band: a Vary button beside each parameter adds its range in the uncertainty panel and focuses it", async () => {
+  const buttons = await page.$$eval("#sliders .vary-here, #other-params .vary-here", (bs) => bs.map((b) => b.getAttribute("aria-label")));
+  const sliders = await page.$$eval("#sliders > [data-key]", (rows) => rows.length);
+  assert.ok(buttons.length >= sliders, `${buttons.length} Vary buttons for ${sliders} sliders`);
+  assert.ok(buttons.some((l) => /^Vary Speed v/.test(l)), buttons.slice(0, 4).join(" | "));
+  await page.click('#sliders > [data-key="xi1"] .vary-here');
+  assert.equal(await page.evaluate(() => document.getElementById("uncertain").open), true, "the panel opens");
+  const row = await page.evaluate(() => {
+    const rows = [...document.querySelectorAll(".vary-row")];
+    const r = rows.find((x) => x.querySelector("select").value === "xi1");
+    return r && { lo: Number(r.querySelector(".vary-lo").value), hi: Number(r.querySelector(".vary-hi").value), focused: document.activeElement === r.querySelector(".vary-lo") };
+  });
+  const xi1 = await page.evaluate(() => window.groundvibExplorer.params().xi1);
+  assert.ok(row, "a row for ξ₁");
+  assert.ok(Math.abs(row.lo / (0.8 * xi1) - 1) < 1e-3 && Math.abs(row.hi / (1.25 * xi1) - 1) < 1e-3, JSON.stringify(row));
+  assert.equal(row.focused, true, "the focus is on the range's lower end");
+  // a second press finds the same row, it adds none
+  const before = await page.$$eval(".vary-row", (r) => r.length);
+  await page.click('#sliders > [data-key="xi1"] .vary-here');
+  assert.equal(await page.$$eval(".vary-row", (r) => r.length), before);
+  await page.waitForFunction(() => /vary=[^&]*xi1/.test(location.hash), null, { timeout: 10000 });
+  await page.click(".vary-row .vary-remove");
+  await settle(page);
+});
