@@ -4,45 +4,14 @@
 #![cfg(target_arch = "wasm32")]
 
 use groundvib_wasm::Explorer;
-use js_sys::{Object, Reflect};
-use wasm_bindgen::{JsCast, JsValue};
+use wasm_bindgen::JsValue;
 use wasm_bindgen_test::*;
 
+#[path = "../../wasm-shared/tests/support/mod.rs"]
+mod support;
+use support::*;
+
 wasm_bindgen_test_configure!(run_in_browser);
-
-fn obj(pairs: &[(&str, JsValue)]) -> JsValue {
-    let o = Object::new();
-    for (k, v) in pairs {
-        Reflect::set(&o, &JsValue::from_str(k), v).unwrap();
-    }
-    o.into()
-}
-
-fn get(o: &JsValue, k: &str) -> JsValue {
-    Reflect::get(o, &JsValue::from_str(k)).unwrap()
-}
-
-fn error_key(e: &JsValue) -> Option<String> {
-    get(e, "key").as_string()
-}
-
-fn message(e: &JsValue) -> String {
-    e.dyn_ref::<js_sys::Error>()
-        .map(|e| String::from(e.message()))
-        .unwrap_or_default()
-}
-
-fn canvas() -> web_sys::HtmlCanvasElement {
-    let doc = web_sys::window().unwrap().document().unwrap();
-    let c: web_sys::HtmlCanvasElement = doc.create_element("canvas").unwrap().dyn_into().unwrap();
-    c.set_width(800);
-    c.set_height(500);
-    c
-}
-
-fn off() -> web_sys::OffscreenCanvas {
-    web_sys::OffscreenCanvas::new(800, 500).unwrap()
-}
 
 use groundvib_engine::tolerances::TEST_STORED_CURVE_REL;
 use groundvib_engine::{Convention, Model, Params, Quantity};
@@ -56,10 +25,6 @@ fn read(bytes: &[u8], chunk: usize) -> Result<Measured, JsValue> {
         r.push(c)?;
     }
     r.finish()
-}
-
-fn num(o: &JsValue, k: &str) -> f64 {
-    get(o, k).as_f64().unwrap_or(f64::NAN)
 }
 
 /// Three stations 20 m apart: noise, and copies delayed by 10 and 20 samples at 200 Hz.

@@ -8,10 +8,13 @@ use groundvib_engine::analysis::Record;
 use groundvib_engine::synthesis::to_wav;
 use groundvib_teach::Teach;
 use groundvib_wasm::Explorer;
-use js_sys::{Object, Reflect};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::*;
+
+#[path = "../../wasm-shared/tests/support/mod.rs"]
+mod support;
+use support::*;
 
 wasm_bindgen_test_configure!(run_in_browser);
 
@@ -19,50 +22,6 @@ wasm_bindgen_test_configure!(run_in_browser);
 extern "C" {
     #[wasm_bindgen(js_name = encodeWav, catch)]
     fn encode_wav(samples: &[f64], sample_rate_hz: f64) -> Result<JsValue, JsValue>;
-}
-
-fn obj(pairs: &[(&str, JsValue)]) -> JsValue {
-    let o = Object::new();
-    for (k, v) in pairs {
-        Reflect::set(&o, &JsValue::from_str(k), v).unwrap();
-    }
-    o.into()
-}
-
-fn get(o: &JsValue, k: &str) -> JsValue {
-    Reflect::get(o, &JsValue::from_str(k)).unwrap()
-}
-
-fn error_key(e: &JsValue) -> Option<String> {
-    get(e, "key").as_string()
-}
-
-fn canvas() -> web_sys::HtmlCanvasElement {
-    let doc = web_sys::window().unwrap().document().unwrap();
-    let c: web_sys::HtmlCanvasElement = doc.create_element("canvas").unwrap().dyn_into().unwrap();
-    c.set_width(800);
-    c.set_height(500);
-    c
-}
-
-/// An OffscreenCanvas of 800 × 500, as the worker draws on.
-fn off() -> web_sys::OffscreenCanvas {
-    web_sys::OffscreenCanvas::new(800, 500).unwrap()
-}
-
-fn num(o: &JsValue, k: &str) -> f64 {
-    get(o, k).as_f64().unwrap_or(f64::NAN)
-}
-
-fn array_len(v: &JsValue) -> u32 {
-    js_sys::Array::from(v).length()
-}
-
-fn f64s(v: &JsValue) -> Vec<f64> {
-    js_sys::Array::from(v)
-        .iter()
-        .map(|x| x.as_f64().unwrap())
-        .collect()
 }
 
 /// The teaching panels' drawer with the state of a drawing of the explorer: `params` and
