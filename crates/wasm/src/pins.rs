@@ -55,6 +55,23 @@ pub(crate) struct Pin {
     cache: Option<(CurveKey, Curve)>,
 }
 
+impl Pin {
+    /// The plan's item of this pin's curve for the options `o` ([`PIN_POINTS`] frequencies at
+    /// most): what is computed, and the key of its cached curve.
+    fn item(&self, o: &Options) -> Item {
+        let points = PIN_POINTS.min(o.points.max(2));
+        Item::new(
+            Part::Pin,
+            self.id,
+            &self.params,
+            self.railway,
+            o,
+            points,
+            None,
+        )
+    }
+}
+
 /// The Welch PSD of a random record, as handed over by the page (one-sided per Hz, in the
 /// record's quantity).
 pub(crate) struct RecordLine {
@@ -132,9 +149,8 @@ impl Explorer {
 
     /// The plan's items of the pins whose curve is not cached for these options.
     pub(crate) fn pin_items(&self, o: &Options, items: &mut Vec<Item>) {
-        let points = PIN_POINTS.min(o.points.max(2));
         for pin in &self.pins {
-            let item = Item::new(Part::Pin, pin.id, &pin.params, pin.railway, o, points, None);
+            let item = pin.item(o);
             let fresh = matches!(&pin.cache, Some((k, _)) if *k == CurveKey::of(&item));
             if !fresh {
                 items.push(item);
@@ -144,18 +160,7 @@ impl Explorer {
 
     /// The plan's items of every pin.
     pub(crate) fn every_pin_item(&self, o: &Options, items: &mut Vec<Item>) {
-        let points = PIN_POINTS.min(o.points.max(2));
-        for pin in &self.pins {
-            items.push(Item::new(
-                Part::Pin,
-                pin.id,
-                &pin.params,
-                pin.railway,
-                o,
-                points,
-                None,
-            ));
-        }
+        items.extend(self.pins.iter().map(|pin| pin.item(o)));
     }
 
     /// Keep a computed pin curve (if the pin is still there).
@@ -180,17 +185,8 @@ impl Explorer {
             return;
         }
         let (f0, f1) = (f[0], f[f.len() - 1]);
-        let points = PIN_POINTS.min(o.points.max(2));
         for (i, pin) in self.pins.iter().enumerate() {
-            let key = CurveKey::of(&Item::new(
-                Part::Pin,
-                pin.id,
-                &pin.params,
-                pin.railway,
-                o,
-                points,
-                None,
-            ));
+            let key = CurveKey::of(&pin.item(o));
             let Some((k, c)) = &pin.cache else { continue };
             if *k != key {
                 continue;
