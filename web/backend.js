@@ -20,8 +20,8 @@ import { bindingStreams } from "./mix-link.js";
  * The backend of the wasm `explorer` (bound to the main plot's canvas). `wasm`: the core
  * bindings (for compute_curve on the page's thread); `pool`: a started pool or null. Pins and
  * receivers are handed over when the state's lists change. Returns {compute, draw, layers,
- * addLayer(fn), setPool(pool), pool()}: `addLayer(fn)` adds `fn({state, options, summary})`,
- * called by layers() after each drawing.
+ * addLayer(fn), setPool(pool), pool()}: `addLayer(fn)` adds `fn({state, options, summary, plot})`,
+ * called by layers() after each drawing (`plot`: the drawing as a worker is handed it).
  */
 export function explorerBackend(explorer, { wasm, pool = null } = {}) {
   let pins = [];
@@ -110,7 +110,26 @@ export function explorerBackend(explorer, { wasm, pool = null } = {}) {
       return summary;
     },
     layers(result, summary) {
-      lastLayer = { state: result.state, options: result.drawnOptions || result.options, summary };
+      const { state } = result;
+      const options = result.drawnOptions || result.options;
+      let plot = null;
+      lastLayer = {
+        state,
+        options,
+        summary,
+        /**
+         * The drawing for a worker module that draws or assesses it: {params, options,
+         * frequency_hz, psd}, the explorer's curve read once per drawing however many layers
+         * ask (read it while the layer runs: the explorer moves on with the next drawing).
+         */
+        get plot() {
+          if (!plot) {
+            const c = explorer.curve();
+            plot = { params: state.params, options, frequency_hz: new Float64Array(c.frequency_hz), psd: new Float64Array(c.psd) };
+          }
+          return plot;
+        },
+      };
       for (const layer of layers) layer(lastLayer);
     },
     /** Add a layer; it is called at once with the drawing already on the plot, if any. */

@@ -17,7 +17,7 @@ import { fmt, prettyUnit } from "./format.js";
 import { numberBox } from "./commit.js";
 import { inRange, rangeWords } from "./words.js";
 import { fit } from "./limits.js";
-import { blit, plotState, startWorker } from "./worker-rpc.js";
+import { blit, startWorker } from "./worker-rpc.js";
 import { bindingStreams } from "./mix-link.js";
 
 /** The pause after the last change before the statistics are computed again, ms. */
@@ -37,14 +37,14 @@ function pair(term, value, key) {
 }
 
 /**
- * Wire the decision panels. `ctx`: {explorer, model, words, axles() (axles per vehicle of
+ * Wire the decision panels. `ctx`: {model, words, axles() (axles per vehicle of
  * the counted traffic; default 2)}. Returns {draw(), stats(), duration(), report(ids,
  * duration), timeStats(duration)}: draw() is a layer of the main redraw (it keeps the state as
  * drawn and schedules the open panel); stats() the last time statistics shown (or null);
  * report() and timeStats() promise the engine's answers for the state as drawn.
  */
 export function setupDecide(wasm, ctx) {
-  const { explorer, words } = ctx;
+  const { words } = ctx;
   const $ = (id) => document.getElementById(id);
   let drawn = null; // the main plot's state as drawn: {params, options, frequency_hz, psd}
   let statsWorker = null; // the time statistics and the summary
@@ -315,7 +315,7 @@ export function setupDecide(wasm, ctx) {
     draw(layer) {
       // with a vehicle mix (road mode), the statistics and the summary are of its total
       const mix = layer.state.mode === "road" && layer.state.mix && layer.state.mix.length ? bindingStreams(layer.state.mix) : null;
-      drawn = { ...plotState(explorer, layer), mix };
+      drawn = { ...layer.plot, mix };
       if (panel.open) schedule();
     },
     /** The last time statistics shown, or null. */

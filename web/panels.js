@@ -22,7 +22,7 @@ export function setupPanels(wasm, ctx) {
   const teach = setupTeach(wasm, { explorer, model, redraw, defaults, words });
   backend.addLayer(teach.draw);
   const measured = setupMeasured(wasm, { explorer, model, redraw });
-  const decide = setupDecide(wasm, { explorer, model, redraw, words, axles: traffic.axles });
+  const decide = setupDecide(wasm, { model, redraw, words, axles: traffic.axles });
   backend.addLayer(decide.draw);
   setupSummary({ model, canvas, duration: decide.duration, report: decide.report, href: ctx.href, words });
   const uncertain = setupUncertain(wasm, { model, words, specs, explorer, vary: model.get().vary });

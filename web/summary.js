@@ -108,7 +108,7 @@ export function setupSummary(ctx) {
       png = null;
     }
     const duration = ctx.duration();
-    const link = ctx.href ? ctx.href() : location.href;
+    const link = ctx.href();
     const quantity = model.get().quantity;
     button.setAttribute("aria-busy", "true");
     status.textContent = "Making the summary…";

@@ -6,7 +6,7 @@
 // one held back), and each is shown when it comes. Closed panels compute nothing. The
 // picked frequency, the pins and the receivers are the page model's.
 import { download } from "./share.js";
-import { blit, plotState, startWorker } from "./worker-rpc.js";
+import { blit, startWorker } from "./worker-rpc.js";
 import { encodeWav } from "./wav.js";
 import { boxText, fmt, prettyUnit } from "./format.js";
 import { RESET } from "./model.js";
@@ -566,7 +566,7 @@ export function setupTeach(wasm, ctx) {
   return {
     /** Ask for the open panels of a drawing of the main plot (a layer of the backend's draw). */
     draw(layer) {
-      last = plotState(explorer, layer);
+      last = layer.plot;
       requestPanels();
       if (distance.open) scheduleDistance();
     },

@@ -11,21 +11,6 @@ export function errorOf(e) {
   return err;
 }
 
-/**
- * The main plot's state as drawn, for a worker module that draws or assesses it (every call
- * carries it): {params, options, frequency_hz, psd} from a backend layer's {state, options}
- * and the explorer's last curve.
- */
-export function plotState(explorer, { state, options }) {
-  const c = explorer.curve();
-  return {
-    params: state.params,
-    options,
-    frequency_hz: new Float64Array(c.frequency_hz),
-    psd: new Float64Array(c.psd),
-  };
-}
-
 /** Show a worker's drawing (an ImageBitmap) on `canvas`, sized to it; the bitmap is released. */
 export function blit(canvas, bitmap) {
   if (canvas.width !== bitmap.width || canvas.height !== bitmap.height) {
