@@ -345,7 +345,7 @@ pub struct ParamArgs {
     #[arg(
         long,
         value_name = "K",
-        default_value_t = 2.0,
+        default_value_t = traffic::DEFAULT_AXLES_PER_VEHICLE,
         requires = "flow",
         allow_negative_numbers = true
     )]
@@ -1171,7 +1171,7 @@ fn read_mix(path: &Path) -> Result<Vec<StreamSpec>, Failure> {
             preset: None,
             values: Vec::new(),
             flow_per_hour: f64::NAN,
-            axles: 2.0,
+            axles: traffic::DEFAULT_AXLES_PER_VEHICLE,
         };
         let mut has_flow = false;
         for (key, v) in map {

@@ -31,7 +31,7 @@ struct StreamJs {
 
 /// The axles of a stream that does not say (as `groundvib psd --mix`).
 fn two_axles() -> f64 {
-    2.0
+    groundvib_engine::traffic::DEFAULT_AXLES_PER_VEHICLE
 }
 
 impl From<StreamJs> for StreamSpec {
