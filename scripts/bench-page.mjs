@@ -10,7 +10,8 @@
 //  * redraw: from the `input` event of a keyboard step of the speed slider (its timeStamp)
 //    to the end of the first drawing of the main plot after it (the end of the call that
 //    draws it: Explorer.update on the reference, Explorer.show on the new page; both wrapped
-//    in the page), median over the steps; on the plain page and with every panel open (chain,
+//    in the page; where the plot worker draws the main plot, the end of its drawing as the
+//    page's `redraw` measure carries it over), median over the steps; on the plain page and with every panel open (chain,
 //    bands, distance, random record with its overlay, one pin);
 //  * the longest main-thread task (PerformanceObserver "longtask") and the longest keyboard
 //    event (Event Timing: input delay + handling + the next paint) while stepping with every
@@ -65,6 +66,11 @@ function instrument() {
   } catch {
     // no Event Timing
   }
+  // The page's own `redraw` measures end where the drawing of the main plot ended, also when
+  // the plot worker drew it (its clock carried over to the page's): a drawing's end too.
+  new PerformanceObserver((l) => {
+    for (const e of l.getEntries()) if (e.name === "redraw") b.draws.push(e.startTime + e.duration);
+  }).observe({ type: "measure", buffered: true });
   new MutationObserver((_, obs) => {
     const s = document.getElementById("status");
     if (s && s.textContent.startsWith("Redrawn") && b.first === null) {
@@ -127,8 +133,9 @@ async function step(page, n) {
     const inputs = b.inputs.slice(from.inputs);
     const draws = b.draws.slice(from.draws);
     const latency = inputs.map((t) => {
-      const d = draws.find((x) => x >= t);
-      return d === undefined ? NaN : d - t;
+      // the earliest drawing that ended after the input (the measures come in late)
+      const after = draws.filter((x) => x >= t);
+      return after.length ? Math.min(...after) - t : NaN;
     });
     const until = performance.now();
     return {

@@ -2,10 +2,13 @@
 // (crates/wasm, started by web/wasm.js: no inline script, see the Content-Security-Policy;
 // the panels below the plot are wired by web/panels.js once the first plot is drawn, and
 // their wasm modules load when first used, in their own workers). The state is the page model (web/model.js); the redraw scheduler (web/redraw.js)
-// computes through the backend (web/backend.js) in a pool of workers (web/pool.js) and draws
-// on this thread; each view module follows the model.
+// computes through the backend (web/backend.js) in a pool of workers (web/pool.js), whose
+// blocks the plot worker draws on the main plot (web/plotter.js; on this thread where a
+// canvas cannot be handed to a worker); each view module follows the model.
 import { coreModule, loadWasm } from "./wasm.js";
 import { createPool, poolSize } from "./pool.js";
+import { mirrored, plotWorkerPossible, startPlotter } from "./plotter.js";
+import { startWorker } from "./worker-rpc.js";
 import { pixelRatio } from "./limits.js";
 import { messageOf } from "./format.js";
 import { createModel } from "./model.js";
@@ -109,11 +112,29 @@ function start(wasm) {
   restorePins(restored);
 
   const canvas = document.getElementById("psd-plot");
-  const explorer = new wasm.Explorer(canvas);
+  // The plot worker (web/plotter.js) paints the main plot on the canvas above it once it has
+  // started (after the first plot) and drawn a curve; until then, or where a browser cannot
+  // hand a canvas to a worker, the page paints it.
+  let startPlotWorker = () => {};
+  const paint = document.getElementById("psd-paint");
+  let plotter = null;
+  if (plotWorkerPossible(paint)) {
+    try {
+      plotter = startPlotter(paint, { module: coreModule(), when: new Promise((r) => (startPlotWorker = r)), startWorker });
+    } catch (e) {
+      console.warn(`groundvib: the page paints the plot (${messageOf(e)})`);
+    }
+  }
+  const own = new wasm.Explorer(canvas);
+  const explorer = plotter ? mirrored(own, plotter, () => [canvas.width, canvas.height]) : own;
   window.groundvibExplorer = explorer; // a handle for the console and the end-to-end tests
-  const backend = explorerBackend(explorer, { wasm });
   const overlay = document.getElementById("psd-overlay");
   const plot = setupPlot({ model, canvas, overlay, explorer, limits, onResize: () => redraw.request() });
+  const backend = explorerBackend(explorer, {
+    wasm,
+    plotter,
+    size: () => (plot.size(), [canvas.width, canvas.height]),
+  });
   // The engine's default axis; half of its frequencies while a slider is dragged.
   const points = limits.axis.points;
   const redraw = createRedraw({
@@ -189,9 +210,10 @@ function start(wasm) {
   let pool = null;
   const firstPlot = redraw.idle();
   firstPlot.then(() => {
+    startPlotWorker();
     if (workers === 0) return;
     try {
-      pool = createPool(coreModule(), workers);
+      pool = createPool(coreModule(), workers, { plotter });
       backend.setPool(pool);
     } catch (e) {
       console.warn(`groundvib: no compute workers (${messageOf(e)}); computing on the page's thread`);
@@ -212,7 +234,16 @@ function start(wasm) {
         specs,
         limits,
         defaults: DEFAULTS,
-        canvas,
+        // the plot as shown, painted again on a new canvas (the page's is not, once the
+        // plot worker paints it)
+        plotImage: () => {
+          const dpr = plot.size();
+          const c = document.createElement("canvas");
+          c.width = canvas.width;
+          c.height = canvas.height;
+          explorer.draw_on(c, dpr);
+          return c.toDataURL("image/png");
+        },
         traffic,
         href: () => (link.write(), location.href),
       });
@@ -227,6 +258,7 @@ function start(wasm) {
       for (;;) {
         await redraw.idle();
         await teach.idle();
+        if (plotter) await plotter.idle(); // the plot worker has drawn what it was sent
         if (redraw.busy() || teach.busy()) continue;
         link.flush(); // the fragment waits for a pause: idle means it is written
         return;
@@ -236,6 +268,16 @@ function start(wasm) {
     panels: () => panelsReady.then(() => true),
     /** {requests, computed, drawn} of the redraw scheduler. */
     stats: () => redraw.stats(),
+    /** Who paints the main plot now: "worker" (the plot worker) or "page". */
+    plotPainter: () => (backend.workerPaints() ? "worker" : "page"),
+    /** The main plot's size in device pixels as drawn: {width, height}. */
+    plotSize: () => ({ width: canvas.width, height: canvas.height }),
+    /** Promise of the main plot's pixels as on screen: {width, height, data (RGBA)}. */
+    async plotPixels() {
+      if (backend.workerPaints()) return plotter.pixels();
+      const d = canvas.getContext("2d").getImageData(0, 0, canvas.width, canvas.height);
+      return { width: d.width, height: d.height, data: d.data };
+    },
     /** The pool's size (0 without workers), whether it computes the curves yet, its last job's times. */
     pool: () => ({ size: pool ? pool.size : 0, ready: Boolean(backend.pool()), timing: pool ? pool.timing() : null }),
     /** The curve of `state` (default: the last drawn) computed on this thread, as the pool would. */

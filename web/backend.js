@@ -13,17 +13,27 @@
 // first curve) or where there are no workers. draw() hands the merged curves to
 // Explorer.show, which draws the main plot without computing, then calls the layers (the
 // open teaching panels, which draw in their own worker).
+//
+// With the plot worker (web/plotter.js) started and the pool ready, the pool's blocks go to
+// the plot worker, which merges and paints them on its canvas above the page's: the result
+// carries `drawnAt` (when it was on the plot, on the page's clock) and Explorer.show on the
+// page only lays the plot out (the crosshair, the legend and the panels read it). A result
+// the page drew itself is also sent to the plot worker, so that both explorers see the same
+// drawings in the same order.
 import { poolSize } from "./pool.js";
 import { bindingStreams } from "./mix-link.js";
 
 /**
  * The backend of the wasm `explorer` (bound to the main plot's canvas). `wasm`: the core
- * bindings (for compute_curve on the page's thread); `pool`: a started pool or null. Pins and
+ * bindings (for compute_curve on the page's thread); `pool`: a started pool or null;
+ * `plotter`: the plot worker (web/plotter.js) that paints the main plot on a canvas above the
+ * page's once it has drawn a curve, or null (the page paints it); `size()`: the plot's [width,
+ * height] in device pixels after sizing it (sent to the plot worker). Pins and
  * receivers are handed over when the state's lists change. Returns {compute, draw, layers,
  * addLayer(fn), setPool(pool), pool()}: `addLayer(fn)` adds `fn({state, options, summary, plot})`,
  * called by layers() after each drawing (`plot`: the drawing as a worker is handed it).
  */
-export function explorerBackend(explorer, { wasm, pool = null } = {}) {
+export function explorerBackend(explorer, { wasm, pool = null, plotter = null, size = null } = {}) {
   let pins = [];
   let receivers = [];
   let mix = null;
@@ -31,6 +41,13 @@ export function explorerBackend(explorer, { wasm, pool = null } = {}) {
   let poolReady = false;
   const layers = [];
   let lastLayer = null; // the arguments of the layers' last call
+  let takenOver = false;
+  /** The plot worker has drawn: its canvas covers the page's, which is only laid out now. */
+  function takeOver() {
+    if (takenOver) return;
+    takenOver = true;
+    explorer.stop_painting();
+  }
   // The integrand evaluations per frequency of the last main curve: each frequency's cost,
   // to balance the workers' blocks (a vehicle mode's neighbourhood costs more).
   let lastEvals = null;
@@ -97,13 +114,27 @@ export function explorerBackend(explorer, { wasm, pool = null } = {}) {
       const options = optionsOf(state, points, dpr);
       const plan = explorer.plan(state.params, options); // validates: throws a keyed Error
       const onPool = Boolean(workers && poolReady);
+      if (onPool && plotter && plotter.isReady()) {
+        // The pool's blocks go to the plot worker, which paints them: the page's thread is
+        // not on the way from the input to the pixels.
+        const drawn = await workers.run(plan, cost, { params: state.params, options, size: size() });
+        takeOver();
+        // when the plot worker had drawn it, on the page's clock
+        return { state, options, results: drawn.results, onPool, drawnAt: drawn.end - performance.timeOrigin };
+      }
       const computed = onPool ? await workers.run(plan, cost) : inline(plan);
       const results = plan.map((it, i) => ({ part: it.part, id: it.id, ...computed[i] }));
       return { state, options, results, onPool };
     },
     draw(result, { dpr } = {}) {
-      const options = dpr === undefined ? result.options : { ...result.options, dpr };
+      // drawn by the plot worker: laid out here at its ratio, to match it pixel for pixel
+      const same = dpr === undefined || result.drawnAt !== undefined;
+      const options = same ? result.options : { ...result.options, dpr };
       const summary = explorer.show(result.state.params, options, result.results);
+      if (plotter && result.drawnAt === undefined) {
+        // drawn here: the plot worker draws it too (its canvas covers this one once it has)
+        plotter.show({ params: result.state.params, options, results: result.results, size: size() }).then(takeOver, () => {});
+      }
       const main = result.results.find((r) => r.part === "main");
       if (main && main.evaluations.length > 1) lastEvals = main.evaluations;
       result.drawnOptions = options;
@@ -138,6 +169,8 @@ export function explorerBackend(explorer, { wasm, pool = null } = {}) {
       if (lastLayer) fn(lastLayer);
     },
     setPool: watchPool,
+    /** Whether the plot worker paints the main plot now (it has drawn a curve). */
+    workerPaints: () => takenOver,
     /** The pool ({size, ...}) once started and ready, else null. */
     pool: () => (workers && poolReady ? workers : null),
     poolSize,

@@ -48,12 +48,18 @@ export function setupPlot({ model, canvas, overlay, explorer, limits, onResize }
     return dpr;
   }
 
-  const clear = () => octx.clearRect(0, 0, overlay.width, overlay.height);
+  let marked = false; // something is drawn on the overlay
+  const clear = () => {
+    // (a cleared canvas is sent to the compositor again at the next frame: only when needed)
+    if (marked) octx.clearRect(0, 0, overlay.width, overlay.height);
+    marked = false;
+  };
   overlay.addEventListener("pointermove", (e) => {
     const rect = overlay.getBoundingClientRect();
     const p = explorer.probe((e.clientX - rect.left) * (overlay.width / rect.width));
     clear();
     if (!p) return;
+    marked = true;
     octx.strokeStyle = `rgba(${COLOR.join(", ")}, 0.9)`;
     octx.lineWidth = Math.max(1, dpr);
     octx.setLineDash([4 * dpr, 3 * dpr]);

@@ -14,17 +14,17 @@ import { setupSimulate } from "./simulate.js";
 
 /**
  * Wire the panels. `ctx`: {explorer, model, redraw, backend, words, specs, limits, defaults,
- * canvas, traffic (web/traffic.js), href() (the page's link, written now)}. Returns {teach,
+ * plotImage() (the main plot as a PNG data URL), traffic (web/traffic.js), href() (the page's link, written now)}. Returns {teach,
  * measured, decide, uncertain}.
  */
 export function setupPanels(wasm, ctx) {
-  const { explorer, model, redraw, backend, words, specs, limits, defaults, canvas, traffic } = ctx;
+  const { explorer, model, redraw, backend, words, specs, limits, defaults, plotImage, traffic } = ctx;
   const teach = setupTeach(wasm, { explorer, model, redraw, defaults, words });
   backend.addLayer(teach.draw);
   const measured = setupMeasured(wasm, { explorer, model, redraw });
   const decide = setupDecide(wasm, { model, redraw, words, axles: traffic.axles });
   backend.addLayer(decide.draw);
-  setupSummary({ model, canvas, duration: decide.duration, report: decide.report, href: ctx.href, words });
+  setupSummary({ model, plotImage, duration: decide.duration, report: decide.report, href: ctx.href, words });
   const uncertain = setupUncertain(wasm, { model, words, specs, explorer, vary: model.get().vary });
   backend.addLayer(uncertain.draw);
   // "Vary" beside each parameter (not when embedded: the uncertainty panel is hidden there)

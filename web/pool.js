@@ -8,6 +8,7 @@
 // The pool computes one job at a time (the redraw scheduler, web/redraw.js, holds newer
 // requests back and sends only the newest): a worker never has more than one job queued.
 import { startWorker } from "./worker-rpc.js";
+import { emptyResults, mergeInto } from "./merge.js";
 
 /** How many workers: the browser's logical processors, at least 1 and at most `most`. */
 export function poolSize(most = 4) {
@@ -53,43 +54,58 @@ export function split(plan, n, cost) {
 }
 
 /**
- * Start `size` workers on the compiled core `module`. Returns {size, ready (a promise),
- * run(plan, cost) -> Promise<[{psd, evaluations, converged}] per plan item>, terminate()}.
+ * Start `size` workers on the compiled core `module`. With a `plotter` (web/plotter.js: the
+ * plot worker drawing the main plot), each worker also gets a MessagePort to it, and a job
+ * run with `{draw}` sends its blocks there: the plot worker merges and draws them without the
+ * page's thread in between, and the job's promise resolves with what it drew. Returns
+ * {size, ready (a promise), run(plan, cost, draw?) -> Promise<[{part, id, psd, evaluations,
+ * converged}] per plan item> (with `draw` = {params, options, size}: {results, start, end},
+ * `start`/`end` the drawing's, on the shared clock), timing(), terminate()}.
  */
-export function createPool(module, size) {
+export function createPool(module, size, { plotter = null } = {}) {
   const url = new URL("./compute-worker.js", import.meta.url);
   const workers = Array.from({ length: size }, () => startWorker(url));
-  const ready = Promise.all(workers.map((w) => w.call("init", { module }))).then(() => true);
+  const channels = plotter ? workers.map(() => new MessageChannel()) : [];
+  const ready = Promise.all([
+    ...workers.map((w, k) => (plotter ? w.call("init", { module, port: channels[k].port1 }, [channels[k].port1]) : w.call("init", { module }))),
+  ]).then(() => true);
+  // The ports to the plot worker (a pool computes on without it, if it does not start; the
+  // backend asks it to draw only once it has started: plotter.isReady()).
+  if (plotter) plotter.connect(channels.map((c) => c.port2)).catch(() => {});
 
   let timing = null;
-  async function run(plan, cost) {
+  let jobs = 0;
+  async function run(plan, cost, draw = null) {
     const t0 = performance.now();
     const runs = split(plan, workers.length, cost);
-    const replies = await Promise.all(
-      runs.map((pieces, k) =>
-        pieces.length === 0
-          ? { blocks: [], ms: 0 }
-          : workers[k].call("compute", {
-              pieces: pieces.map((p) => ({ params: plan[p.index].params, options: plan[p.index].options, from: p.from, to: p.to })),
-            }),
-      ),
-    );
-    const parts = replies.map((r) => r.blocks);
+    const job = ++jobs;
+    // the plot worker first: it waits for the blocks this job sends it
+    const drawn = draw ? plotter.draw({ job, params: draw.params, options: draw.options, plan, runs, size: draw.size }) : null;
+    if (drawn) drawn.catch(() => {}); // awaited below, unless a worker failed first
+    let replies;
+    try {
+      replies = await Promise.all(
+        runs.map((pieces, k) =>
+          pieces.length === 0
+            ? { blocks: [], ms: 0 }
+            : workers[k].call("compute", {
+                job,
+                toPlot: Boolean(draw),
+                pieces: pieces.map((p) => ({ params: plan[p.index].params, options: plan[p.index].options, from: p.from, to: p.to })),
+              }),
+        ),
+      );
+    } catch (e) {
+      if (drawn) plotter.cancel(job); // its blocks will not all come
+      throw e;
+    }
     const t1 = performance.now();
-    const out = plan.map((it) => ({
-      psd: new Float64Array(it.options.points),
-      evaluations: new Uint32Array(it.options.points),
-      converged: true,
-    }));
-    runs.forEach((pieces, k) => {
-      pieces.forEach((p, j) => {
-        const b = parts[k][j];
-        const o = out[p.index];
-        o.psd.set(b.psd, p.from);
-        o.evaluations.set(b.evaluations, p.from);
-        o.converged = o.converged && b.converged;
-      });
-    });
+    let out;
+    if (drawn) out = await drawn;
+    else {
+      out = emptyResults(plan);
+      runs.forEach((pieces, k) => mergeInto(out, pieces, replies[k].blocks));
+    }
     // On the page's clock: each worker's start and end of computing, relative to the posting.
     const at = (x) => x - performance.timeOrigin - t0;
     timing = {
@@ -98,7 +114,8 @@ export function createPool(module, size) {
       worker_ms: replies.map((r) => r.ms),
       worker_start_ms: replies.map((r) => (r.start ? at(r.start) : 0)),
       worker_end_ms: replies.map((r) => (r.end ? at(r.end) : 0)),
-      merge_ms: performance.now() - t1,
+      merge_ms: drawn ? 0 : performance.now() - t1,
+      drawn_ms: drawn ? at(out.end) : null,
     };
     return out;
   }
@@ -111,7 +128,8 @@ export function createPool(module, size) {
     /**
      * The last job's times, ms: {posted_at (page clock), total_ms (posting to all replies in),
      * worker_ms (computing, per worker), worker_start_ms and worker_end_ms (after posting),
-     * merge_ms}.
+     * merge_ms (on the page), drawn_ms (the plot worker's end of drawing after posting, or
+     * null when the page drew)}.
      */
     timing: () => timing,
     terminate: () => workers.forEach((w) => w.terminate()),

@@ -123,7 +123,9 @@ export function createRedraw({ model, backend, prepare, ratio = prepare, points,
     }
     counts.drawn++;
     // From the input to the end of drawing the main plot: read by the e2e tests and the bench.
-    const ms = performance.measure("redraw", mark).duration;
+    // (drawn by the plot worker: to when it had drawn, on this page's clock)
+    const end = result.drawnAt !== undefined ? Math.min(result.drawnAt, performance.now()) : performance.now();
+    const ms = performance.measure("redraw", { start: mark, end }).duration;
     let drawError = null;
     try {
       backend.layers(result, summary);

@@ -88,13 +88,13 @@ export function summaryHtml(r, png, meta) {
 }
 
 /**
- * Wire the summary button. `ctx`: {model, canvas (the main plot), href() (the page's link,
+ * Wire the summary button. `ctx`: {model, plotImage() (the main plot as a PNG data URL), href() (the page's link,
  * written now), duration() (the time
  * statistics' duration, s), report(ids, duration) (a promise of the engine's report of the
  * state as drawn, from web/decide.js), words}.
  */
 export function setupSummary(ctx) {
-  const { model, canvas, words } = ctx;
+  const { model, words } = ctx;
   const button = document.getElementById("export-summary");
   const status = document.getElementById("share-status");
   button.addEventListener("click", async () => {
@@ -103,7 +103,7 @@ export function setupSummary(ctx) {
     // the plot as it is now, before the report is awaited
     let png = null;
     try {
-      png = canvas.toDataURL("image/png");
+      png = ctx.plotImage();
     } catch {
       png = null;
     }

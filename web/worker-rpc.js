@@ -42,6 +42,10 @@ export function startWorker(url) {
         worker.postMessage({ id, method, args }, transfer);
       });
     },
+    /** Post `message` outside the calls (the worker reads it before its queue of calls). */
+    post(message) {
+      if (!dead) worker.postMessage(message);
+    },
     busy: () => pending.size,
     idle() {
       if (pending.size === 0) return Promise.resolve();

@@ -31,10 +31,11 @@ const waitDone = () => page.waitForFunction(() => document.getElementById("plot-
  * curve (or the p10 and the curve, whichever gap is larger), with that pixel's colour.
  */
 function bandPixels() {
-  return page.evaluate(() => {
+  return page.evaluate(async () => {
     const ex = window.groundvibExplorer;
-    const c = document.getElementById("psd-plot");
-    const ctx = c.getContext("2d");
+    // the pixels as drawn (by the plot worker, when it draws the plot)
+    const c = await window.groundvibPage.plotPixels();
+    const at = (x, y) => c.data.slice((y * c.width + x) * 4, (y * c.width + x) * 4 + 3);
     const out = [];
     for (let k = 1; k < 40; k++) {
       const x = Math.round((c.width * k) / 40);
@@ -45,7 +46,7 @@ function bandPixels() {
       const down = b.y_p10 - p.y;
       const y = Math.round(up > down ? (b.y_p90 + p.y) / 2 : (b.y_p10 + p.y) / 2);
       if (Math.max(up, down) < 8) continue;
-      const [r, g, bl] = ctx.getImageData(x, y, 1, 1).data;
+      const [r, g, bl] = at(x, y);
       out.push({ x, y, r, g, b: bl, stale: b.stale });
     }
     return out;
@@ -75,7 +76,7 @@ test("band: shaded behind the main curve with a legend entry, stale after a slid
   assert.equal(await bandState(), "stale");
   assert.match(await page.textContent("#plot-band-status"), /computing band/);
   assert.ok((await legend()).includes("p10–p90 band (16 samples, updating)"), (await legend()).join(" | "));
-  const faded = await page.evaluate(() => window.groundvibExplorer.band_at(document.getElementById("psd-plot").width / 2));
+  const faded = await page.evaluate(() => window.groundvibExplorer.band_at(window.groundvibPage.plotSize().width / 2));
   assert.equal(faded.stale, true);
   await waitDone();
   assert.ok((await legend()).includes("p10–p90 band (16 samples)"));
@@ -85,12 +86,12 @@ test("band: shaded behind the main curve with a legend entry, stale after a slid
   // removing the range removes the band: those pixels are the background again
   await page.click(".vary-row .vary-remove");
   await settle(page);
-  await page.waitForFunction(() => window.groundvibExplorer.band_at(document.getElementById("psd-plot").width / 2) === null, null, { timeout: 10000 });
+  await page.waitForFunction(() => window.groundvibExplorer.band_at(window.groundvibPage.plotSize().width / 2) === null, null, { timeout: 10000 });
   assert.ok(!(await legend()).some((t) => /p10–p90/.test(t)));
-  const gone = await page.evaluate((pts) => {
-    const ctx = document.getElementById("psd-plot").getContext("2d");
+  const gone = await page.evaluate(async (pts) => {
+    const c = await window.groundvibPage.plotPixels();
     return pts.map(({ x, y }) => {
-      const [r, g, b] = ctx.getImageData(x, y, 1, 1).data;
+      const [r, g, b] = c.data.slice((y * c.width + x) * 4, (y * c.width + x) * 4 + 3);
       return { r, g, b };
     });
   }, fresh);

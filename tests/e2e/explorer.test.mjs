@@ -5,7 +5,7 @@
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { writeFile } from "node:fs/promises";
-import { commit, figurePath, openPage, canvasHash, screenshot, settle as settlePage, stepSlider, medianOf } from "./helpers.mjs";
+import { commit, figurePath, openPage, canvasHash, distinctColours, screenshot, settle as settlePage, stepSlider, medianOf } from "./helpers.mjs";
 
 const SLIDERS = ["v", "u0", "xi1", "xi2", "damping", "a"];
 
@@ -43,13 +43,7 @@ test("the page draws the default curve with readouts", async () => {
   // The paper's 18 m receiver is closer than one axle spacing: flagged.
   assert.equal(await page.isVisible("#validity"), true);
   // the plot is not blank: many distinct colours
-  const distinct = await page.evaluate(() => {
-    const c = document.getElementById("psd-plot");
-    const d = c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
-    const s = new Set();
-    for (let i = 0; i < d.length; i += 16) s.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
-    return s.size;
-  });
+  const distinct = await distinctColours(page, "psd-plot");
   assert.ok(distinct > 20, `only ${distinct} colours on the canvas`);
 });
 
@@ -116,10 +110,12 @@ test("switches change the units and the plot", async () => {
 });
 
 test("the plot is drawn at device resolution and follows the window size", async () => {
+  // the size of the canvas as drawn (the plot worker's, when it draws the plot)
   const size = () =>
-    page.evaluate(() => {
+    page.evaluate(async () => {
       const c = document.getElementById("psd-plot");
-      return { w: c.width, h: c.height, cw: c.getBoundingClientRect().width, dpr: devicePixelRatio };
+      const p = await window.groundvibPage.plotPixels();
+      return { w: p.width, h: p.height, cw: c.getBoundingClientRect().width, dpr: devicePixelRatio };
     });
   const a = await size();
   assert.equal(a.w, Math.round(a.cw * a.dpr), "canvas pixels = CSS pixels × devicePixelRatio");

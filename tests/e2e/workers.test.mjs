@@ -2,7 +2,8 @@
 // (web/pool.js, sized by navigator.hardwareConcurrency) after its first curve, and every later
 // curve is computed there, its frequency grid split across the workers; the merged curve is
 // the curve computed in one piece on the page's thread. index.html preloads every module the
-// page imports, and lists every worker script for Trunk to copy.
+// page imports, and lists every worker script for Trunk to copy. The plot worker paints the
+// main plot (web/plotter.js): the screen shows its canvas; ?plot=page paints on the page.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { readFile } from "node:fs/promises";
@@ -39,6 +40,83 @@ test("the curves are computed in the pool, split across the workers, and merge t
   r.drawn.forEach((x, i) => assert.ok(x === r.here[i] || Math.abs(x - r.here[i]) <= 1e-12 * Math.abs(r.here[i]), `frequency ${i}: ${x} vs ${r.here[i]}`));
 });
 
+/**
+ * In `p`: the mean level over R, G and B (0 black, 255 white) of a screenshot of the plot's
+ * box, of the plot as drawn (by whoever paints it) and of the page's own canvas.
+ */
+async function levels(p) {
+  const b64 = (await p.locator("#psd-plot").screenshot()).toString("base64");
+  return p.evaluate(async (b64) => {
+    const mean = (data) => {
+      let sum = 0;
+      for (let i = 0; i < data.length; i += 4) sum += data[i] + data[i + 1] + data[i + 2];
+      return sum / ((data.length / 4) * 3);
+    };
+    const bytes = Uint8Array.from(atob(b64), (ch) => ch.charCodeAt(0));
+    const bmp = await createImageBitmap(new Blob([bytes], { type: "image/png" }));
+    const c = new OffscreenCanvas(bmp.width, bmp.height);
+    const ctx = c.getContext("2d");
+    ctx.drawImage(bmp, 0, 0);
+    const el = document.getElementById("psd-plot");
+    return {
+      drawn: mean((await window.groundvibPage.plotPixels()).data),
+      page: mean(el.getContext("2d").getImageData(0, 0, el.width, el.height).data),
+      shot: mean(ctx.getImageData(0, 0, bmp.width, bmp.height).data),
+    };
+  }, b64);
+}
+
+/** Paint the page's own plot canvas black (as nothing in the page would). */
+function blacken(p) {
+  return p.evaluate(() => {
+    const el = document.getElementById("psd-plot");
+    const ctx = el.getContext("2d");
+    ctx.fillStyle = "#000";
+    ctx.fillRect(0, 0, el.width, el.height);
+  });
+}
+
+test("the plot worker paints the main plot: the screen shows its canvas, the page's is only laid out", async () => {
+  await page.waitForFunction(() => window.groundvibPage.pool().ready, null, { timeout: 30_000 });
+  await page.focus("#v");
+  await page.keyboard.press("End");
+  await settle(page);
+  const r = await page.evaluate(() => ({ painter: window.groundvibPage.plotPainter(), drawn: window.groundvibPage.pool().timing.drawn_ms }));
+  assert.equal(r.painter, "worker");
+  assert.ok(r.drawn > 0, `the plot worker drew the last curve (${r.drawn} ms after posting)`);
+  // The page's canvas painted black changes nothing on screen: the worker's covers it, and
+  // the screen is as light as the worker's drawing (a white plot with a few lines).
+  await blacken(page);
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  const a = await levels(page);
+  assert.ok(a.page < 1 && a.drawn > 200, `the page's canvas is black, the worker's drawing a plot: ${JSON.stringify(a)}`);
+  assert.ok(Math.abs(a.shot - a.drawn) < 3, `the screen is the worker's drawing: ${JSON.stringify(a)}`);
+  // a step is drawn by the worker; the page's canvas is not painted (still black)
+  await page.keyboard.press("ArrowLeft");
+  await settle(page);
+  const b = await levels(page);
+  assert.ok(b.page < 1 && Math.abs(b.shot - b.drawn) < 3, `after a step: ${JSON.stringify(b)}`);
+  // the crosshair reads the page's layout
+  const probe = await page.evaluate(() => window.groundvibExplorer.probe(window.groundvibPage.plotSize().width / 2));
+  assert.ok(probe && probe.frequency_hz > 0, "the page's explorer still lays the plot out");
+});
+
+test("?plot=page: the page paints the main plot itself", async () => {
+  const other = await session.open("index.html?plot=page");
+  await other.waitForFunction(() => window.groundvibPage.pool().ready, null, { timeout: 30_000 });
+  assert.equal(await other.evaluate(() => window.groundvibPage.plotPainter()), "page");
+  await blacken(other);
+  await other.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  const a = await levels(other);
+  assert.ok(a.shot < 5, `the page's black canvas is what is shown: ${JSON.stringify(a)}`);
+  await other.focus("#v");
+  await other.keyboard.press("End");
+  await settle(other);
+  const b = await levels(other);
+  assert.ok(b.page > 200 && Math.abs(b.shot - b.page) < 3, `a step is painted on the page's canvas: ${JSON.stringify(b)}`);
+  await other.close();
+});
+
 test("index.html preloads every module app.js imports and lists every worker script", async () => {
   const html = await readFile(new URL("index.html", WEB), "utf8");
   const preloaded = new Set([...html.matchAll(/<link rel="modulepreload" href="([\w.-]+\.js)">/g)].map((m) => m[1]));
@@ -58,7 +136,7 @@ test("index.html preloads every module app.js imports and lists every worker scr
     assert.ok(copied.has(f), `${f} is not copied by Trunk`);
   }
   for (const f of preloaded) assert.ok(seen.has(f), `${f} is preloaded but not imported`);
-  for (const w of ["compute-worker.js", "teach-worker.js", "measured-worker.js", "worker-serve.js", "decide-worker.js", "uncertain-worker.js"]) assert.ok(copied.has(w), `${w} is not copied by Trunk`);
+  for (const w of ["compute-worker.js", "plot-worker.js", "teach-worker.js", "measured-worker.js", "worker-serve.js", "decide-worker.js", "uncertain-worker.js"]) assert.ok(copied.has(w), `${w} is not copied by Trunk`);
 });
 
 test("no console errors, no request off the origin", () => {

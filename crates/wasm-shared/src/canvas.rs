@@ -35,6 +35,27 @@ pub trait Surface {
     /// The 2-D context (an `OffscreenCanvasRenderingContext2D` has the same methods and is
     /// used through the same binding) and the pixel size; `None` without a 2-D context.
     fn context_2d(&self) -> Option<(CanvasRenderingContext2d, u32, u32)>;
+
+    /// Whether the drawing is only laid out, not drawn: text is measured on the context and
+    /// every shape and text is placed, but nothing is painted ([`LayoutOnly`]).
+    fn dry(&self) -> bool {
+        false
+    }
+}
+
+/// A canvas on which a plot is laid out but not painted: the page's copy of a plot that a
+/// worker paints (the page reads the copy's layout, e.g. which frequency is under a pixel,
+/// and needs no pixels of its own).
+pub struct LayoutOnly<'a, S: Surface>(pub &'a S);
+
+impl<S: Surface> Surface for LayoutOnly<'_, S> {
+    fn context_2d(&self) -> Option<(CanvasRenderingContext2d, u32, u32)> {
+        self.0.context_2d()
+    }
+
+    fn dry(&self) -> bool {
+        true
+    }
 }
 
 impl Surface for HtmlCanvasElement {
@@ -88,6 +109,8 @@ pub struct Canvas2d {
     context: CanvasRenderingContext2d,
     size: (u32, u32),
     set: Set,
+    /// Lay out only, paint nothing ([`Surface::dry`]).
+    dry: bool,
 }
 
 fn css(color: BackendColor) -> String {
@@ -103,6 +126,7 @@ impl Canvas2d {
             context,
             size: (w, h),
             set: Set::default(),
+            dry: surface.dry(),
         })
     }
 
@@ -182,6 +206,9 @@ impl DrawingBackend for Canvas2d {
     }
 
     fn draw_pixel(&mut self, point: BackendCoord, color: BackendColor) -> Result<(), Failure> {
+        if self.dry {
+            return Ok(());
+        }
         if color.alpha == 0.0 {
             return Ok(());
         }
@@ -197,6 +224,9 @@ impl DrawingBackend for Canvas2d {
         to: BackendCoord,
         style: &S,
     ) -> Result<(), Failure> {
+        if self.dry {
+            return Ok(());
+        }
         if style.color().alpha == 0.0 {
             return Ok(());
         }
@@ -216,6 +246,9 @@ impl DrawingBackend for Canvas2d {
         style: &S,
         fill: bool,
     ) -> Result<(), Failure> {
+        if self.dry {
+            return Ok(());
+        }
         if style.color().alpha == 0.0 {
             return Ok(());
         }
@@ -237,6 +270,9 @@ impl DrawingBackend for Canvas2d {
         path: I,
         style: &S,
     ) -> Result<(), Failure> {
+        if self.dry {
+            return Ok(());
+        }
         if style.color().alpha == 0.0 {
             return Ok(());
         }
@@ -258,6 +294,9 @@ impl DrawingBackend for Canvas2d {
         vert: I,
         style: &S,
     ) -> Result<(), Failure> {
+        if self.dry {
+            return Ok(());
+        }
         if style.color().alpha == 0.0 {
             return Ok(());
         }
@@ -282,6 +321,9 @@ impl DrawingBackend for Canvas2d {
         style: &S,
         fill: bool,
     ) -> Result<(), Failure> {
+        if self.dry {
+            return Ok(());
+        }
         if style.color().alpha == 0.0 {
             return Ok(());
         }
@@ -314,6 +356,9 @@ impl DrawingBackend for Canvas2d {
         style: &S,
         pos: BackendCoord,
     ) -> Result<(), Failure> {
+        if self.dry {
+            return Ok(());
+        }
         let color = style.color();
         if color.alpha == 0.0 {
             return Ok(());

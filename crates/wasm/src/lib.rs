@@ -44,6 +44,7 @@ use groundvib_engine::railway::{RailField, RailwayConfig, RAILWAY_FIELDS};
 use groundvib_engine::road::{IsoClass, TrackClass};
 use groundvib_engine::spectrum::convert_psd;
 use groundvib_engine::{Curve, Model, Params, Warning};
+use groundvib_wasm_shared::canvas::Surface;
 use groundvib_wasm_shared::convert::{self, options_from_js, to_js_error};
 use groundvib_wasm_shared::measured_options::MeasuredDefaults;
 use groundvib_wasm_shared::overlay::OverlayStation;
@@ -52,7 +53,7 @@ use groundvib_wasm_shared::small::Dash;
 use groundvib_wasm_shared::Options;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
-use web_sys::HtmlCanvasElement;
+use web_sys::{HtmlCanvasElement, OffscreenCanvas};
 
 use compute::{model_of, Item, Part};
 
@@ -290,11 +291,35 @@ const RAIL_NOTE: &str = "railway mode: a long-term average PSD of intermittent p
 /// Frequencies of the model predicted at each station's distance (the overlay's dashed lines).
 const STATION_POINTS: usize = 128;
 
+/// What an explorer draws on: a page's `<canvas>`, or an `OffscreenCanvas` (in the page's plot
+/// worker, `web/plot-worker.js`, the canvas above the main plot handed over by
+/// `transferControlToOffscreen`), or a page's canvas it lays out on without painting.
+enum Target {
+    Element(HtmlCanvasElement),
+    Offscreen(OffscreenCanvas),
+    /// Laid out on the canvas's context, not painted (the page's plot once the plot worker
+    /// paints it: [`Explorer::stop_painting`]).
+    LayoutOnly(HtmlCanvasElement),
+}
+
+impl Surface for Target {
+    fn context_2d(&self) -> Option<(web_sys::CanvasRenderingContext2d, u32, u32)> {
+        match self {
+            Target::Element(c) | Target::LayoutOnly(c) => c.context_2d(),
+            Target::Offscreen(c) => c.context_2d(),
+        }
+    }
+
+    fn dry(&self) -> bool {
+        matches!(self, Target::LayoutOnly(_))
+    }
+}
+
 /// A live explorer bound to one canvas: keeps the last good curve, so that a rejected input
 /// leaves the plot as it was.
 #[wasm_bindgen]
 pub struct Explorer {
-    canvas: HtmlCanvasElement,
+    canvas: Target,
     state: Option<State>,
     stations: Vec<OverlayStation>,
     pins: Vec<pins::Pin>,
@@ -362,6 +387,30 @@ impl Explorer {
     /// Bind to a canvas.
     #[wasm_bindgen(constructor)]
     pub fn new(canvas: HtmlCanvasElement) -> Explorer {
+        Explorer::on(Target::Element(canvas))
+    }
+
+    /// Bind to an `OffscreenCanvas` (in a worker: the page's main plot handed over with
+    /// `transferControlToOffscreen`, drawn by `web/plot-worker.js` as the page's own explorer
+    /// draws its copy, so that a curve is on screen without waiting for the page's thread).
+    pub fn offscreen(canvas: OffscreenCanvas) -> Explorer {
+        Explorer::on(Target::Offscreen(canvas))
+    }
+
+    /// From the next drawing on, lay the plot out on this explorer's canvas without painting
+    /// it: the page's explorer once the plot worker paints the main plot on a canvas above
+    /// it (`web/plotter.js`). Everything that reads the drawing works as on a painted plot
+    /// ([`Explorer::probe`], the legend, the curves, [`Explorer::draw_on`], which paints on
+    /// the canvas it is given), at no painting cost. An `OffscreenCanvas` explorer paints on.
+    pub fn stop_painting(&mut self) {
+        if let Target::Element(c) = &self.canvas {
+            self.canvas = Target::LayoutOnly(c.clone());
+        }
+    }
+}
+
+impl Explorer {
+    fn on(canvas: Target) -> Explorer {
         Explorer {
             canvas,
             state: None,
@@ -374,7 +423,10 @@ impl Explorer {
             band: None,
         }
     }
+}
 
+#[wasm_bindgen]
+impl Explorer {
     /// Overlay measured stations on the plot from the next drawing: `stations`, as the
     /// measured-data module's `Measured.overlay_stations()` gives them (`[{name, column,
     /// distance_m, frequency_hz, psd, quantity, convention}]`): each station's PSD, converted

@@ -1,0 +1,92 @@
+// groundvib explorer: the page's side of the plot worker (web/plot-worker.js), which paints
+// the main plot on a canvas above the page's own (#psd-paint, handed over with
+// transferControlToOffscreen), so that a computed curve reaches the screen without waiting
+// for the page's thread (issue 13); and the page's explorer "mirrored": every call that
+// changes what is drawn is made on the page's explorer and then repeated to the plot worker,
+// in the same order.
+//
+// The page paints the first plots itself (the worker starts after the first plot, so as not
+// to slow it down). Every drawing the page makes is also sent to the worker (show); once the
+// worker has drawn one, its canvas covers the page's, and the page's explorer only lays the
+// plot out (Explorer.stop_painting): the crosshair, the legend, the exports and the panels
+// read it.
+
+/** The explorer's calls that change what is drawn (repeated to the plot worker). */
+const REPEATED = new Set([
+  "set_band",
+  "set_band_stale",
+  "set_measured",
+  "clear_measured",
+  "redraw",
+  "set_mix",
+  "pin",
+  "pin_params",
+  "clear_pins",
+  "set_record",
+  "set_record_overlay",
+  "set_receivers",
+]);
+
+/**
+ * Whether this browser can paint `canvas` in a worker (transferControlToOffscreen and module
+ * workers); not when the page's link asks for the page's thread (?plot=page, for comparing).
+ */
+export function plotWorkerPossible(canvas) {
+  if (new URLSearchParams(location.search).get("plot") === "page") return false;
+  return Boolean(canvas) && typeof Worker === "function" && typeof OffscreenCanvas === "function" && typeof canvas.transferControlToOffscreen === "function";
+}
+
+/**
+ * Hand `canvas` to a plot worker, started with `startWorker` (web/worker-rpc.js) once `when`
+ * resolves, on the compiled core module (`module`: a promise of it). Every call waits until
+ * the worker has started and is sent in the order it was made. Returns {ready (a promise),
+ * isReady(), connect(ports), draw(args), cancel(job), show(args), call(method, args, size),
+ * pixels(), idle()}: the worker's calls (see web/plot-worker.js), each a promise but `call`
+ * (a failure is logged: the page's explorer took the call already).
+ */
+export function startPlotter(canvas, { module, when = Promise.resolve(), startWorker }) {
+  const offscreen = canvas.transferControlToOffscreen();
+  let started = false;
+  const ready = Promise.all([module, when]).then(async ([m]) => {
+    const w = startWorker(new URL("./plot-worker.js", import.meta.url));
+    await w.call("init", { module: m, canvas: offscreen }, [offscreen]);
+    started = true;
+    return w;
+  });
+  ready.catch((e) => console.warn(`groundvib: the plot worker did not start (${e.message}); the page paints the plot`));
+  const then = (fn) => ready.then(fn);
+  return {
+    ready,
+    isReady: () => started,
+    connect: (ports) => then((w) => w.call("connect", { ports }, ports)),
+    draw: (args) => then((w) => w.call("draw", args)),
+    cancel: (job) => then((w) => w.post({ cancel: job })),
+    show: (args) => then((w) => w.call("show", args)),
+    call(method, args, size) {
+      then((w) => w.call("call", { method, args, size })).catch((e) => console.warn(`groundvib: the plot worker's ${method}: ${e.message}`));
+    },
+    pixels: () => then((w) => w.call("pixels")),
+    /** Resolves when every call made so far is answered (at once if the worker failed). */
+    idle: () => then((w) => w.idle()).catch(() => {}),
+  };
+}
+
+/**
+ * The page's `explorer` with every call of REPEATED also made by `plotter` (after the page's
+ * own call succeeded: a refused value is refused once, on the page). `size()`: the plot's
+ * [width, height] in device pixels, sent with each call (a redraw after a resize).
+ */
+export function mirrored(explorer, plotter, size) {
+  return new Proxy(explorer, {
+    get(target, prop) {
+      const v = target[prop];
+      if (typeof v !== "function") return v;
+      if (!REPEATED.has(prop)) return v.bind(target);
+      return (...args) => {
+        const out = v.apply(target, args);
+        plotter.call(prop, args, size());
+        return out;
+      };
+    },
+  });
+}
