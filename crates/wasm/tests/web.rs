@@ -605,3 +605,62 @@ fn a_mix_plans_its_streams_and_draws_their_total_and_a_band_shades_behind() {
     assert!(ex.band_at(400.0).is_null());
     assert_eq!(array_len(&ex.legend()), 0);
 }
+
+/// The pixels of `ctx` (`w` × `h`) with any paint on them (alpha above 0).
+fn painted(ctx: &web_sys::CanvasRenderingContext2d, w: u32, h: u32) -> usize {
+    let data = ctx
+        .get_image_data(0.0, 0.0, f64::from(w), f64::from(h))
+        .unwrap()
+        .data();
+    data.chunks(4).filter(|p| p[3] > 0).count()
+}
+
+fn context_of(c: &JsValue) -> web_sys::CanvasRenderingContext2d {
+    let get = js_sys::Reflect::get(c, &"getContext".into()).unwrap();
+    let f: js_sys::Function = get.dyn_into().unwrap();
+    f.call1(c, &"2d".into()).unwrap().unchecked_into()
+}
+
+#[wasm_bindgen_test]
+fn an_offscreen_explorer_paints_and_a_layout_only_one_lays_out_the_same_plot_unpainted() {
+    // the plot worker's explorer on an OffscreenCanvas paints the plot (a white background
+    // first: every pixel)
+    let off = off();
+    let mut worker = Explorer::offscreen(off.clone());
+    let a = worker.update(obj(&[]), JsValue::UNDEFINED).unwrap();
+    assert_eq!(
+        painted(&context_of(&off.clone().into()), 800, 500),
+        800 * 500
+    );
+    // the page's explorer after stop_painting: nothing on its canvas ...
+    let page = canvas();
+    let mut own = Explorer::new(page.clone());
+    own.stop_painting();
+    let b = own.update(obj(&[]), JsValue::UNDEFINED).unwrap();
+    assert_eq!(painted(&context_of(&page.clone().into()), 800, 500), 0);
+    // ... but the same layout: the same summary, and the same curve point under every pixel
+    let json = |v: &JsValue| js_sys::JSON::stringify(v).unwrap().as_string().unwrap();
+    assert_eq!(json(&a), json(&b));
+    for x in (0..800).step_by(50) {
+        let x = f64::from(x);
+        assert_eq!(
+            json(&worker.probe(x)),
+            json(&own.probe(x)),
+            "probe at x = {x}"
+        );
+    }
+    assert!(
+        !own.probe(400.0).is_null(),
+        "the middle of the plot is in the plot area"
+    );
+    // draw_on still paints the plot (the PNG export), on the canvas it is given
+    let png = canvas();
+    own.draw_on(&png, 1.0).unwrap();
+    assert_eq!(
+        painted(&context_of(&png.clone().into()), 800, 500),
+        800 * 500
+    );
+    // and an explorer that paints keeps painting after a redraw
+    own.redraw().unwrap();
+    assert_eq!(painted(&context_of(&page.into()), 800, 500), 0);
+}
