@@ -111,7 +111,7 @@ export function setupMix({ wasm, model, presets }) {
       tr.dataset.index = String(i);
       const th = document.createElement("th");
       th.scope = "row";
-      th.textContent = `Stream ${i + 1}`;
+      th.textContent = String(i + 1); // under the column header "Stream"
       const selId = `mix-preset-${i}`;
       const l = document.createElement("label");
       l.htmlFor = selId;
@@ -138,7 +138,7 @@ export function setupMix({ wasm, model, presets }) {
       const remove = document.createElement("button");
       remove.type = "button";
       remove.className = "mix-remove";
-      remove.textContent = "Remove";
+      remove.textContent = "✕"; // named by its aria-label
       remove.setAttribute("aria-label", `Remove stream ${i + 1}`);
       remove.addEventListener("click", () => {
         write(current().filter((_, j) => j !== i));

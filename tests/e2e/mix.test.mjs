@@ -54,6 +54,12 @@ test("mix: car + truck, the legend, the total is the sum of the streams alone, t
   await settle(page);
   // keyboard and screen-reader names
   assert.equal(await page.getAttribute("#mix-table tbody tr:nth-child(2) .mix-remove", "aria-label"), "Remove stream 2");
+  // two streams fit the controls column (desktop and phone): nothing is cut off or scrolled
+  const fit = await page.evaluate(() => {
+    const t = document.getElementById("mix-table");
+    return { table: t.scrollWidth, box: t.parentElement.clientWidth };
+  });
+  assert.ok(fit.table <= fit.box + 1, `the mix table (${fit.table} px) fits its box (${fit.box} px)`);
   assert.equal(await page.textContent("label[for=mix-flow_per_hour-1]"), "Stream 2 flow, vehicles per hour");
   const names = await legend();
   assert.equal(names[0], "total of 2 streams at a = 18 m", names.join(" | "));
