@@ -115,6 +115,7 @@ export function createPool(module, size, { plotter = null } = {}) {
       worker_start_ms: replies.map((r) => (r.start ? at(r.start) : 0)),
       worker_end_ms: replies.map((r) => (r.end ? at(r.end) : 0)),
       merge_ms: drawn ? 0 : performance.now() - t1,
+      draw_start_ms: drawn ? at(out.start) : null,
       drawn_ms: drawn ? at(out.end) : null,
     };
     return out;
@@ -128,8 +129,8 @@ export function createPool(module, size, { plotter = null } = {}) {
     /**
      * The last job's times, ms: {posted_at (page clock), total_ms (posting to all replies in),
      * worker_ms (computing, per worker), worker_start_ms and worker_end_ms (after posting),
-     * merge_ms (on the page), drawn_ms (the plot worker's end of drawing after posting, or
-     * null when the page drew)}.
+     * merge_ms (on the page), draw_start_ms and drawn_ms (the plot worker's start and end of
+     * drawing after posting, or null when the page drew)}.
      */
     timing: () => timing,
     terminate: () => workers.forEach((w) => w.terminate()),
