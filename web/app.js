@@ -134,6 +134,8 @@ function start(wasm) {
     wasm,
     plotter,
     size: () => (plot.size(), [canvas.width, canvas.height]),
+    // the plot worker's canvas covers the page's while it paints; it is hidden if it stops
+    onPainter: (who) => (paint.hidden = who !== "worker"),
   });
   // The engine's default axis; half of its frequencies while a slider is dragged.
   const points = limits.axis.points;
@@ -270,6 +272,8 @@ function start(wasm) {
     stats: () => redraw.stats(),
     /** Who paints the main plot now: "worker" (the plot worker) or "page". */
     plotPainter: () => (backend.workerPaints() ? "worker" : "page"),
+    /** Stop the plot worker, as if it had failed (the page paints the plot again). */
+    stopPlotWorker: () => (plotter ? plotter.stop() : Promise.resolve()),
     /** The main plot's size in device pixels as drawn: {width, height}. */
     plotSize: () => ({ width: canvas.width, height: canvas.height }),
     /** Promise of the main plot's pixels as on screen: {width, height, data (RGBA)}. */

@@ -28,12 +28,13 @@ import { bindingStreams } from "./mix-link.js";
  * bindings (for compute_curve on the page's thread); `pool`: a started pool or null;
  * `plotter`: the plot worker (web/plotter.js) that paints the main plot on a canvas above the
  * page's once it has drawn a curve, or null (the page paints it); `size()`: the plot's [width,
- * height] in device pixels after sizing it (sent to the plot worker). Pins and
+ * height] in device pixels after sizing it (sent to the plot worker); `onPainter(who)`: the
+ * plot is painted by "worker" or, again (the plot worker stopped), by "page" from now on. Pins and
  * receivers are handed over when the state's lists change. Returns {compute, draw, layers,
  * addLayer(fn), setPool(pool), pool()}: `addLayer(fn)` adds `fn({state, options, summary, plot})`,
  * called by layers() after each drawing (`plot`: the drawing as a worker is handed it).
  */
-export function explorerBackend(explorer, { wasm, pool = null, plotter = null, size = null } = {}) {
+export function explorerBackend(explorer, { wasm, pool = null, plotter = null, size = null, onPainter = () => {} } = {}) {
   let pins = [];
   let receivers = [];
   let mix = null;
@@ -44,9 +45,16 @@ export function explorerBackend(explorer, { wasm, pool = null, plotter = null, s
   let takenOver = false;
   /** The plot worker has drawn: its canvas covers the page's, which is only laid out now. */
   function takeOver() {
-    if (takenOver) return;
+    if (takenOver || !plotter.isReady()) return;
     takenOver = true;
     explorer.stop_painting();
+    onPainter("worker");
+  }
+  /** The plot worker has stopped: the page paints the plot again, its canvas uncovered. */
+  function giveBack() {
+    takenOver = false;
+    explorer.start_painting();
+    onPainter("page");
   }
   // The integrand evaluations per frequency of the last main curve: each frequency's cost,
   // to balance the workers' blocks (a vehicle mode's neighbourhood costs more).
@@ -117,11 +125,16 @@ export function explorerBackend(explorer, { wasm, pool = null, plotter = null, s
       if (onPool && plotter && plotter.isReady()) {
         // The pool's blocks go to the plot worker, which paints them: the page's thread is
         // not on the way from the input to the pixels.
-        const drawn = await workers.run(plan, cost, { params: state.params, options, size: size() });
-        takeOver();
-        // when the plot worker had drawn it, on the page's clock
-        return { state, options, results: drawn.results, onPool, drawnAt: drawn.end - performance.timeOrigin };
+        try {
+          const drawn = await workers.run(plan, cost, { params: state.params, options, size: size() });
+          takeOver();
+          // when the plot worker had drawn it, on the page's clock
+          return { state, options, results: drawn.results, onPool, drawnAt: drawn.end - performance.timeOrigin };
+        } catch (e) {
+          if (plotter.isReady()) throw e; // a computing error; else the plot worker stopped
+        }
       }
+      if (takenOver && !plotter.isReady()) giveBack();
       const computed = onPool ? await workers.run(plan, cost) : inline(plan);
       const results = plan.map((it, i) => ({ part: it.part, id: it.id, ...computed[i] }));
       return { state, options, results, onPool };

@@ -46,6 +46,7 @@ function blocksOf(job, from) {
       else if (complete()) resolve(from.map((k) => e.parts.get(k)));
       else return false;
       arrived.delete(job);
+      lastDone = Math.max(lastDone, job);
       return true;
     };
     if (!check()) e.wake = check;
@@ -62,8 +63,11 @@ function resize(size) {
   }
 }
 
+let lastDone = 0; // the newest job drawn or given up (the jobs come in order)
+
 /** Give up waiting for `job`'s blocks. */
 function cancel(job) {
+  if (job <= lastDone) return; // its draw has ended already
   const e = entry(job);
   e.parts.set(-1, { error: { message: "the computation was given up", key: "cancelled" } });
   if (e.wake) e.wake();

@@ -40,30 +40,35 @@ export function plotWorkerPossible(canvas) {
  * Hand `canvas` to a plot worker, started with `startWorker` (web/worker-rpc.js) once `when`
  * resolves, on the compiled core module (`module`: a promise of it). Every call waits until
  * the worker has started and is sent in the order it was made. Returns {ready (a promise),
- * isReady(), connect(ports), draw(args), cancel(job), show(args), call(method, args, size),
- * pixels(), idle()}: the worker's calls (see web/plot-worker.js), each a promise but `call`
- * (a failure is logged: the page's explorer took the call already).
+ * isReady(), stop(), connect(ports), draw(args), cancel(job), show(args), call(method, args,
+ * size), pixels(), idle()}: the worker's calls (see web/plot-worker.js), each a promise but
+ * `call` (a failure is logged: the page's explorer took the call already).
  */
 export function startPlotter(canvas, { module, when = Promise.resolve(), startWorker }) {
   const offscreen = canvas.transferControlToOffscreen();
-  let started = false;
+  let client = null;
   const ready = Promise.all([module, when]).then(async ([m]) => {
     const w = startWorker(new URL("./plot-worker.js", import.meta.url));
     await w.call("init", { module: m, canvas: offscreen }, [offscreen]);
-    started = true;
+    client = w;
     return w;
   });
   ready.catch((e) => console.warn(`groundvib: the plot worker did not start (${e.message}); the page paints the plot`));
   const then = (fn) => ready.then(fn);
   return {
     ready,
-    isReady: () => started,
+    /** Whether the worker has started and not stopped since. */
+    isReady: () => Boolean(client) && !client.stopped(),
+    /** Stop the worker (the page paints the plot again: web/backend.js). */
+    stop: () => ready.then((w) => w.terminate("the plot worker was stopped")),
     connect: (ports) => then((w) => w.call("connect", { ports }, ports)),
     draw: (args) => then((w) => w.call("draw", args)),
     cancel: (job) => then((w) => w.post({ cancel: job })),
     show: (args) => then((w) => w.call("show", args)),
     call(method, args, size) {
-      then((w) => w.call("call", { method, args, size })).catch((e) => console.warn(`groundvib: the plot worker's ${method}: ${e.message}`));
+      then((w) => w.call("call", { method, args, size })).catch((e) => {
+        if (!client || !client.stopped()) console.warn(`groundvib: the plot worker's ${method}: ${e.message}`);
+      });
     },
     pixels: () => then((w) => w.call("pixels")),
     /** Resolves when every call made so far is answered (at once if the worker failed). */

@@ -46,6 +46,8 @@ export function startWorker(url) {
     post(message) {
       if (!dead) worker.postMessage(message);
     },
+    /** Whether the worker has stopped (terminated, or failed): every call now rejects. */
+    stopped: () => dead !== null,
     busy: () => pending.size,
     idle() {
       if (pending.size === 0) return Promise.resolve();

@@ -101,6 +101,26 @@ test("the plot worker paints the main plot: the screen shows its canvas, the pag
   assert.ok(probe && probe.frequency_hz > 0, "the page's explorer still lays the plot out");
 });
 
+test("when the plot worker stops, the page paints the plot again", async () => {
+  const other = await session.open("index.html");
+  await other.waitForFunction(() => window.groundvibPage.pool().ready, null, { timeout: 30_000 });
+  await other.focus("#v");
+  await other.keyboard.press("ArrowRight");
+  await settle(other);
+  assert.equal(await other.evaluate(() => window.groundvibPage.plotPainter()), "worker");
+  await blacken(other);
+  await other.evaluate(() => window.groundvibPage.stopPlotWorker());
+  await other.keyboard.press("End");
+  await settle(other);
+  const r = await other.evaluate(() => ({ painter: window.groundvibPage.plotPainter(), hidden: document.getElementById("psd-paint").hidden, status: document.getElementById("status").textContent }));
+  assert.equal(r.painter, "page");
+  assert.equal(r.hidden, true, "the stopped worker's canvas no longer covers the plot");
+  assert.match(r.status, /^Redrawn/);
+  const b = await levels(other);
+  assert.ok(b.page > 200 && Math.abs(b.shot - b.page) < 3, `the page's canvas is painted and shown: ${JSON.stringify(b)}`);
+  await other.close();
+});
+
 test("?plot=page: the page paints the main plot itself", async () => {
   const other = await session.open("index.html?plot=page");
   await other.waitForFunction(() => window.groundvibPage.pool().ready, null, { timeout: 30_000 });

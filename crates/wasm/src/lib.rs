@@ -407,6 +407,14 @@ impl Explorer {
             self.canvas = Target::LayoutOnly(c.clone());
         }
     }
+
+    /// Paint again from the next drawing on (after [`Explorer::stop_painting`]): the page takes
+    /// the main plot back when its plot worker has stopped.
+    pub fn start_painting(&mut self) {
+        if let Target::LayoutOnly(c) = &self.canvas {
+            self.canvas = Target::Element(c.clone());
+        }
+    }
 }
 
 impl Explorer {

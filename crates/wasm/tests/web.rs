@@ -660,7 +660,10 @@ fn an_offscreen_explorer_paints_and_a_layout_only_one_lays_out_the_same_plot_unp
         painted(&context_of(&png.clone().into()), 800, 500),
         800 * 500
     );
-    // and an explorer that paints keeps painting after a redraw
+    // a redraw lays out only, until the explorer paints again
     own.redraw().unwrap();
-    assert_eq!(painted(&context_of(&page.into()), 800, 500), 0);
+    assert_eq!(painted(&context_of(&page.clone().into()), 800, 500), 0);
+    own.start_painting();
+    own.redraw().unwrap();
+    assert_eq!(painted(&context_of(&page.into()), 800, 500), 800 * 500);
 }
