@@ -74,7 +74,7 @@ test("the settings change what is run: 4 realisations on a 512 m road up to 20 H
   }
 });
 
-test("the settings round-trip through the link and the JSON export; a bad link entry is noted", async () => {
+test("the settings round-trip through the link, the JSON export and its import; a bad entry is noted", async () => {
   await page.waitForFunction(() => /sim=512:20:4/.test(location.hash), null, { timeout: 10000 });
   const [d] = await Promise.all([page.waitForEvent("download"), page.click("#export-json")]);
   const view = JSON.parse((await readFile(await d.path())).toString("utf8")).view;
@@ -91,6 +91,22 @@ test("the settings round-trip through the link and the JSON export; a bad link e
   assert.match(await bad.textContent("#url-note"), /sim=10:30:4.*Road length 10 m is not allowed/s);
   assert.equal(await bad.inputValue("#sim-length"), "1024", "the default kept");
   await bad.close();
+  // the exported file, opened in another tab with other settings, restores them; a bad
+  // entry is refused in words and changes nothing
+  const file = JSON.parse((await readFile(await d.path())).toString("utf8"));
+  const tab = await session.open("");
+  const upload = (json, name) => tab.setInputFiles("#import-json", { name, mimeType: "application/json", buffer: Buffer.from(JSON.stringify(json)) });
+  await upload({ ...file, view: { ...file.view, simulation: { length_m: 256, f_max_hz: 12.5, realisations: 2 } } }, "sim.json");
+  await tab.waitForFunction(() => document.getElementById("sim-length").value === "256", null, { timeout: 10000 });
+  assert.equal(await tab.inputValue("#sim-fmax"), "12.5");
+  assert.equal(await tab.inputValue("#sim-count"), "2");
+  assert.equal(await tab.textContent("#sim-run"), "Simulate 2 realisations");
+  assert.equal(await tab.isVisible("#import-error"), false);
+  await upload({ ...file, view: { ...file.view, simulation: { length_m: 10, f_max_hz: 20, realisations: 4 } } }, "badsim.json");
+  await tab.waitForFunction(() => !document.getElementById("import-error").hidden, null, { timeout: 10000 });
+  assert.match(await tab.textContent("#import-error"), /“badsim\.json”.*simulation.*Road length 10 m is not allowed: it must be between 64 and 65536 m/s);
+  assert.equal(await tab.inputValue("#sim-length"), "256", "the settings kept");
+  await tab.close();
   // back to the defaults: the entry leaves the link
   await commit(page, "#sim-length", "1024");
   await commit(page, "#sim-fmax", "30");
