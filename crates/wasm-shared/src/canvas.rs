@@ -37,24 +37,10 @@ pub trait Surface {
     fn context_2d(&self) -> Option<(CanvasRenderingContext2d, u32, u32)>;
 
     /// Whether the drawing is only laid out, not drawn: text is measured on the context and
-    /// every shape and text is placed, but nothing is painted ([`LayoutOnly`]).
+    /// every shape and text is placed, but nothing is painted (the core explorer's canvas
+    /// after `Explorer.stop_painting`).
     fn dry(&self) -> bool {
         false
-    }
-}
-
-/// A canvas on which a plot is laid out but not painted: the page's copy of a plot that a
-/// worker paints (the page reads the copy's layout, e.g. which frequency is under a pixel,
-/// and needs no pixels of its own).
-pub struct LayoutOnly<'a, S: Surface>(pub &'a S);
-
-impl<S: Surface> Surface for LayoutOnly<'_, S> {
-    fn context_2d(&self) -> Option<(CanvasRenderingContext2d, u32, u32)> {
-        self.0.context_2d()
-    }
-
-    fn dry(&self) -> bool {
-        true
     }
 }
 
