@@ -31,15 +31,13 @@ serve(Promise.resolve(), {
       throw e;
     }
     const t1 = performance.now();
+    // the computing time, and when it started and ended on the shared clock (the pool's timing)
     const times = { ms: t1 - t0, start: performance.timeOrigin + t0, end: performance.timeOrigin + t1 };
+    const buffers = blocks.flatMap((b) => [b.psd.buffer, b.evaluations.buffer]); // moved, not copied
     if (toPlot) {
-      plot.postMessage({ job, blocks }, blocks.flatMap((b) => [b.psd.buffer, b.evaluations.buffer]));
+      plot.postMessage({ job, blocks }, buffers);
       return times;
     }
-    return withTransfer(
-      // when the computing started and ended, on the shared clock (for the pool's timing)
-      { blocks, ms: t1 - t0, start: performance.timeOrigin + t0, end: performance.timeOrigin + t1 },
-      blocks.flatMap((b) => [b.psd.buffer, b.evaluations.buffer]),
-    );
+    return withTransfer({ blocks, ...times }, buffers);
   },
 });
