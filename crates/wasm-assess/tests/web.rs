@@ -344,16 +344,12 @@ fn with_a_mix_the_statistics_and_the_summary_are_of_the_total() {
     .unwrap();
     let s = ex.time_stats(60.0, off()).unwrap();
     // the engine's mix, built apart: its moments are the sums of the streams'
-    let spec = |preset: &str, flow: f64, axles: f64| StreamSpec {
-        label: None,
-        preset: Some(preset.into()),
-        values: vec![],
-        flow_per_hour: flow,
-        axles,
-    };
     let mix = Mix::new(
         &Params::paper(),
-        &[spec("car", 1200.0, 2.0), spec("truck", 150.0, 5.0)],
+        &[
+            StreamSpec::of_preset("car", 1200.0, 2.0),
+            StreamSpec::of_preset("truck", 150.0, 5.0),
+        ],
     )
     .unwrap();
     let f = f64s(&get(&c, "frequency_hz"));

@@ -147,22 +147,15 @@ mod tests {
     use super::*;
     use groundvib_engine::{Convention, FrequencyGrid, Method, Quantity};
 
-    fn stream(preset: &str, flow: f64, axles: f64) -> StreamSpec {
-        StreamSpec {
-            label: None,
-            preset: Some(preset.into()),
-            values: vec![],
-            flow_per_hour: flow,
-            axles,
-        }
-    }
-
     /// The page's total (each stream a plan item, computed as a worker does, then summed)
     /// equals the engine's own mix function to 1e-9.
     #[test]
     fn the_total_of_the_plan_items_is_the_engines_mix() {
         let p = Params::paper().with("a", 40.0).unwrap();
-        let specs = [stream("car", 1200.0, 2.0), stream("truck", 150.0, 5.0)];
+        let specs = [
+            StreamSpec::of_preset("car", 1200.0, 2.0),
+            StreamSpec::of_preset("truck", 150.0, 5.0),
+        ];
         let mix = Mix::new(&p, &specs).unwrap();
         let o = Options {
             points: 96,

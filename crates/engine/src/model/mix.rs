@@ -39,6 +39,28 @@ pub struct StreamSpec {
     pub axles: f64,
 }
 
+impl StreamSpec {
+    /// A stream of the vehicle preset `name` (`car`, `truck`, …) as it stands: no label or
+    /// vehicle keys of its own, `flow_per_hour` vehicles an hour with `axles` axles each.
+    /// Checked by [`Mix::new`].
+    ///
+    /// ```
+    /// use groundvib_engine::mix::StreamSpec;
+    /// let cars = StreamSpec::of_preset("car", 1200.0, 2.0);
+    /// assert_eq!(cars.preset.as_deref(), Some("car"));
+    /// assert!(cars.label.is_none() && cars.values.is_empty());
+    /// ```
+    pub fn of_preset(name: &str, flow_per_hour: f64, axles: f64) -> Self {
+        Self {
+            label: None,
+            preset: Some(name.into()),
+            values: Vec::new(),
+            flow_per_hour,
+            axles,
+        }
+    }
+}
+
 /// A validated stream: its label and parameters (the base's road, soil, speed and distance
 /// with the stream's vehicle and axle spacing).
 #[derive(Debug, Clone, PartialEq)]
@@ -75,8 +97,7 @@ impl Mix {
     /// ```
     /// use groundvib_engine::mix::{Mix, StreamSpec};
     /// use groundvib_engine::Params;
-    /// let cars = StreamSpec { label: None, preset: Some("car".into()), values: vec![],
-    ///     flow_per_hour: 1200.0, axles: 2.0 };
+    /// let cars = StreamSpec::of_preset("car", 1200.0, 2.0);
     /// let mix = Mix::new(&Params::paper(), &[cars]).unwrap();
     /// // 1200 two-axle cars an hour at 30 m/s: an axle every 45 m.
     /// assert_eq!(mix.streams()[0].params.values().u0, 45.0);

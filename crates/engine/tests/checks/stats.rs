@@ -279,15 +279,15 @@ fn a_mix_adds_its_streams_moments_and_mean_squares() {
     use groundvib_engine::spectrum::FrequencyGrid;
     use groundvib_engine::tolerances::TEST_MIX_SUM_REL;
     use groundvib_engine::Method;
-    let spec = |preset: &str, flow: f64, axles: f64| StreamSpec {
-        label: None,
-        preset: Some(preset.into()),
-        values: vec![],
-        flow_per_hour: flow,
-        axles,
-    };
     let p = Params::paper();
-    let mix = Mix::new(&p, &[spec("car", 1200.0, 2.0), spec("truck", 150.0, 5.0)]).unwrap();
+    let mix = Mix::new(
+        &p,
+        &[
+            StreamSpec::of_preset("car", 1200.0, 2.0),
+            StreamSpec::of_preset("truck", 150.0, 5.0),
+        ],
+    )
+    .unwrap();
     let (lo, hi) = (0.5, 100.0);
     let grid = FrequencyGrid::log_spaced(lo, hi, 6000).unwrap();
     let (total, _) = mix.curves(
