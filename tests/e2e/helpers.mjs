@@ -140,35 +140,43 @@ export async function openPage({ size = VIEWPORT, width, height, root = `${ROOT}
   };
 }
 
+/**
+ * In the page, a figure of a canvas's pixels: `what` "hash" (a cheap fingerprint) or
+ * "colours" (the number of distinct colours, sampled; 0 for a canvas of no size). The main
+ * plot ("psd-plot") is read from whoever paints it (window.groundvibPage.plotPixels(): the
+ * plot worker holds its canvas).
+ */
+function pixelFigure(page, id, what) {
+  return page.evaluate(
+    async ({ id, what }) => {
+      let d;
+      if (id === "psd-plot" && window.groundvibPage) d = (await window.groundvibPage.plotPixels()).data;
+      else {
+        const c = document.getElementById(id);
+        if (what === "colours" && (!c.width || !c.height)) return 0;
+        d = c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
+      }
+      if (what === "hash") {
+        let h = 0; // FNV-like rolling hash
+        for (let i = 0; i < d.length; i += 4) h = (h * 31 + d[i] * 3 + d[i + 1] * 5 + d[i + 2] * 7) >>> 0;
+        return h;
+      }
+      const s = new Set();
+      for (let i = 0; i < d.length; i += 16) s.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
+      return s.size;
+    },
+    { id, what },
+  );
+}
+
 /** A cheap fingerprint of a canvas's pixels. */
 export function canvasHash(page, id = "psd-plot") {
-  return page.evaluate(async (id) => {
-    let d;
-    if (id === "psd-plot" && window.groundvibPage) d = (await window.groundvibPage.plotPixels()).data;
-    else {
-      const c = document.getElementById(id);
-      d = c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
-    }
-    let h = 0; // FNV-like rolling hash
-    for (let i = 0; i < d.length; i += 4) h = (h * 31 + d[i] * 3 + d[i + 1] * 5 + d[i + 2] * 7) >>> 0;
-    return h;
-  }, id);
+  return pixelFigure(page, id, "hash");
 }
 
 /** Number of distinct colours on a canvas (sampled): a blank canvas has one. */
 export function distinctColours(page, id) {
-  return page.evaluate(async (id) => {
-    let d;
-    if (id === "psd-plot" && window.groundvibPage) d = (await window.groundvibPage.plotPixels()).data;
-    else {
-      const c = document.getElementById(id);
-      if (!c.width || !c.height) return 0;
-      d = c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
-    }
-    const s = new Set();
-    for (let i = 0; i < d.length; i += 16) s.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
-    return s.size;
-  }, id);
+  return pixelFigure(page, id, "colours");
 }
 
 /**
