@@ -25,6 +25,7 @@ let explorer = null;
 let canvas = null;
 /** Blocks arrived per job: job -> {parts: Map(worker index -> reply), wake}. */
 const arrived = new Map();
+let lastDone = 0; // the newest job drawn or given up (the jobs come in order)
 
 function entry(job) {
   let e = arrived.get(job);
@@ -63,15 +64,19 @@ function resize(size) {
   }
 }
 
-let lastDone = 0; // the newest job drawn or given up (the jobs come in order)
-
-/** Give up waiting for `job`'s blocks. */
-function cancel(job) {
-  if (job <= lastDone) return; // its draw has ended already
+/**
+ * Note `part` of `job` from worker `k` (-1: the page gave the job up), and wake its `draw`;
+ * nothing for a job whose draw has ended (a block or a cancel that comes after it).
+ */
+function deliver(job, k, part) {
+  if (job <= lastDone) return;
   const e = entry(job);
-  e.parts.set(-1, { error: { message: "the computation was given up", key: "cancelled" } });
+  e.parts.set(k, part);
   if (e.wake) e.wake();
 }
+
+/** Give up waiting for `job`'s blocks. */
+const cancel = (job) => deliver(job, -1, { error: { message: "the computation was given up", key: "cancelled" } });
 
 const now = () => performance.timeOrigin + performance.now();
 
@@ -84,12 +89,7 @@ serve(Promise.resolve(), {
   },
   connect({ ports }) {
     ports.forEach((port, k) => {
-      port.onmessage = ({ data }) => {
-        // data: {job, blocks} or {job, error}
-        const e = entry(data.job);
-        e.parts.set(k, data);
-        if (e.wake) e.wake();
-      };
+      port.onmessage = ({ data }) => deliver(data.job, k, data); // {job, blocks} or {job, error}
     });
     return true;
   },
