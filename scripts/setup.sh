@@ -4,7 +4,8 @@
 #
 # Installs: rustfmt and clippy; the wasm32 target; wasm-bindgen-cli at exactly the version in
 # Cargo.lock; Trunk 0.21.14 (the newest that builds with this machine's rustc); Debian's
-# Chromium and ChromeDriver; the npm tools in package.json (binaryen's wasm-opt, playwright-core).
+# Chromium and ChromeDriver; the npm tools in package.json (binaryen's wasm-opt, esbuild,
+# playwright-core, axe-core).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 

@@ -221,11 +221,14 @@ function start(wasm) {
       console.warn(`groundvib: no compute workers (${messageOf(e)}); computing on the page's thread`);
     }
   });
-  // The panels below the plot are fetched and wired once the first plot is drawn
-  // (web/panels.js): the first plot waits for none of their modules.
+  // The panels below the plot are put in the page, fetched and wired once the first plot is
+  // drawn (web/panels.js): the first plot waits for none of their markup and modules.
   let panels = null;
   const panelsReady = firstPlot
-    .then(() => import("./panels.js"))
+    .then(() => {
+      placePanels(embed);
+      return import("./panels.js");
+    })
     .then((m) => {
       panels = m.setupPanels(wasm, {
         explorer,
@@ -307,3 +310,14 @@ function start(wasm) {
   };
 }
 
+/**
+ * Put the panels' sections in the page (web/index.html keeps them in a template, so that the
+ * page's thread neither styles nor lays them out before the first plot); hidden in embed mode,
+ * like every section but the plot and the controls.
+ */
+function placePanels(embed) {
+  const markup = document.getElementById("panels-markup");
+  if (!markup) return;
+  if (embed) for (const el of markup.content.children) el.hidden = true;
+  markup.replaceWith(markup.content);
+}

@@ -45,9 +45,11 @@ export function plotWorkerPossible(canvas) {
  * `call` (a failure is logged: the page's explorer took the call already).
  */
 export function startPlotter(canvas, { module, when = Promise.resolve(), startWorker }) {
-  const offscreen = canvas.transferControlToOffscreen();
   let client = null;
   const ready = Promise.all([module, when]).then(async ([m]) => {
+    // handed over only now: the hand-over costs the page's thread some 20 ms, which the first
+    // plot does not wait for
+    const offscreen = canvas.transferControlToOffscreen();
     const w = startWorker(new URL("./plot-worker.js", import.meta.url));
     await w.call("init", { module: m, canvas: offscreen }, [offscreen]);
     client = w;

@@ -396,6 +396,8 @@ test("embed mode shows only the plot and the listed sliders", async () => {
   for (const sel of ["header", "footer", "#u0", "#xi1", "#quantity", "#rms", "#teach", "#measured", "#pin", "#copy-link", "#all-params", "#status"]) {
     assert.equal(await p.isVisible(sel), false, `${sel} hidden`);
   }
+  // the panels' sections, placed in the page after the first plot, are there and hidden
+  assert.deepEqual(await p.evaluate(() => ["teach", "measured"].map((id) => document.getElementById(id)?.hidden)), [true, true]);
   assert.equal(await p.inputValue("#u0-number"), "60", "the fragment applies in embed mode too");
   const h = await canvasHash(p);
   await p.focus("#v");

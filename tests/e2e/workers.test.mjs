@@ -2,7 +2,8 @@
 // (web/pool.js, sized by navigator.hardwareConcurrency) after its first curve, and every later
 // curve is computed there, its frequency grid split across the workers; the merged curve is
 // the curve computed in one piece on the page's thread. index.html preloads every module the
-// page imports, and lists every worker script for Trunk to copy. The plot worker paints the
+// page imports, and lists every worker script for Trunk to copy; the built page is bundled
+// (scripts/bundle.mjs) and parses the panels' markup in a template placed after the first plot. The plot worker paints the
 // main plot (web/plotter.js): the screen shows its canvas; ?plot=page paints on the page.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
@@ -157,6 +158,37 @@ test("index.html preloads every module app.js imports and lists every worker scr
   }
   for (const f of preloaded) assert.ok(seen.has(f), `${f} is preloaded but not imported`);
   for (const w of ["compute-worker.js", "plot-worker.js", "teach-worker.js", "measured-worker.js", "worker-serve.js", "decide-worker.js", "uncertain-worker.js"]) assert.ok(copied.has(w), `${w} is not copied by Trunk`);
+});
+
+test("the built page is bundled: index.html preloads exactly the chunks app.js imports, and the worker scripts are bundled too", async () => {
+  const dist = new URL("../../dist/", import.meta.url);
+  const html = await readFile(new URL("index.html", dist), "utf8");
+  const preloaded = [...html.matchAll(/<link rel="modulepreload" href="([^"]+)"/g)].map((m) => m[1]).sort();
+  const imports = async (file) => {
+    const src = await readFile(new URL(file, dist), "utf8");
+    return [...src.matchAll(/^import\s(?:[^;]*?from\s+)?"\.\/([\w.-]+\.js)"/gms)].map((m) => m[1]);
+  };
+  const app = (await imports("app.js")).sort();
+  assert.ok(app.length > 0 && app.every((f) => f.startsWith("chunk-")), `app.js imports only chunks: ${app}`);
+  assert.deepEqual(preloaded, app, "the preloads are app.js's chunks");
+  for (const w of ["compute-worker.js", "plot-worker.js", "teach-worker.js", "measured-worker.js", "decide-worker.js", "uncertain-worker.js"]) {
+    const from = await imports(w);
+    assert.ok(from.every((f) => f.startsWith("chunk-")), `${w} imports only chunks: ${from}`);
+  }
+});
+
+test("the panels' markup is parsed in a template and placed in the page after the first plot", async () => {
+  const html = await readFile(new URL("index.html", WEB), "utf8");
+  const template = html.slice(html.indexOf('<template id="panels-markup">'), html.indexOf("</template>"));
+  for (const id of ["teach", "measured", "chain", "bands", "distance", "synth", "measured-file"]) assert.ok(template.includes(`id="${id}"`), `#${id} is in the template`);
+  const placed = await page.evaluate(() => ({
+    template: Boolean(document.getElementById("panels-markup")),
+    teach: document.getElementById("teach")?.parentElement?.tagName,
+    measured: document.getElementById("measured")?.parentElement?.tagName,
+    order: [...document.querySelector("main").children].map((e) => e.id || e.className),
+  }));
+  assert.deepEqual({ template: placed.template, teach: placed.teach, measured: placed.measured }, { template: false, teach: "MAIN", measured: "MAIN" }, JSON.stringify(placed));
+  assert.deepEqual(placed.order.slice(-2), ["teach", "measured"], "the sections come after the workbench, as in the markup");
 });
 
 test("no console errors, no request off the origin", () => {
