@@ -6,8 +6,8 @@
 // demand, to their own), and the entries replace Trunk's copies under the same names, so every
 // `new Worker(new URL("./x-worker.js", import.meta.url))` still finds its script. The
 // unbundled modules stay in the site for the JS API (api.js), which other pages import.
-// index.html's module preloads of the unbundled files are replaced by preloads of the chunks
-// app.js imports, at the end of the head. Nothing is minified (the code stays readable in the browser's tools).
+// index.html's module preloads of the unbundled files are replaced by preloads of app.js and the
+// chunks it imports, at the end of the head. Nothing is minified (the code stays readable in the browser's tools).
 //
 //   node scripts/bundle.mjs DIST_DIR      (scripts/build.sh runs it after each trunk build)
 import { build } from "esbuild";
@@ -47,10 +47,12 @@ try {
   html = html.replace(/[ \t]*<link rel="modulepreload" href="(?:\.\/)?[\w.-]+\.js"[^>]*>\n?/g, "");
   if (html.length === before || !html.includes("</head>")) throw new Error(`${page}: no module preloads to replace`);
   // after Trunk's preload of the core wasm module (the end of the head), which is wanted first
-  const links = chunks.map((c) => `<link rel="modulepreload" href="${c}">`).join("");
+  // app.js too: its tag is at the end of the body, and Chromium asks for it only when the
+  // parser gets there (measured: up to 230 ms after the navigation, against 60 ms preloaded)
+  const links = ["app.js", ...chunks].map((c) => `<link rel="modulepreload" href="${c}">`).join("");
   html = html.replace("</head>", `${links}</head>`);
   await writeFile(page, html);
-  console.log(`bundle: ${ENTRIES.length} entries and ${written.length - ENTRIES.length} chunks in ${dist}; index.html preloads ${chunks.join(", ") || "nothing more"}`);
+  console.log(`bundle: ${ENTRIES.length} entries and ${written.length - ENTRIES.length} chunks in ${dist}; index.html preloads app.js, ${chunks.join(", ")}`);
 } finally {
   await rm(out, { recursive: true, force: true });
 }

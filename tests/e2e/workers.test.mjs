@@ -160,7 +160,7 @@ test("index.html preloads every module app.js imports and lists every worker scr
   for (const w of ["compute-worker.js", "plot-worker.js", "teach-worker.js", "measured-worker.js", "worker-serve.js", "decide-worker.js", "uncertain-worker.js"]) assert.ok(copied.has(w), `${w} is not copied by Trunk`);
 });
 
-test("the built page is bundled: index.html preloads exactly the chunks app.js imports, and the worker scripts are bundled too", async () => {
+test("the built page is bundled: index.html preloads exactly app.js and the chunks it imports, and the worker scripts are bundled too", async () => {
   const dist = new URL("../../dist/", import.meta.url);
   const html = await readFile(new URL("index.html", dist), "utf8");
   const preloaded = [...html.matchAll(/<link rel="modulepreload" href="([^"]+)"/g)].map((m) => m[1]).sort();
@@ -170,7 +170,7 @@ test("the built page is bundled: index.html preloads exactly the chunks app.js i
   };
   const app = (await imports("app.js")).sort();
   assert.ok(app.length > 0 && app.every((f) => f.startsWith("chunk-")), `app.js imports only chunks: ${app}`);
-  assert.deepEqual(preloaded, app, "the preloads are app.js's chunks");
+  assert.deepEqual(preloaded, ["app.js", ...app].sort(), "the preloads are app.js and its chunks");
   for (const w of ["compute-worker.js", "plot-worker.js", "teach-worker.js", "measured-worker.js", "decide-worker.js", "uncertain-worker.js"]) {
     const from = await imports(w);
     assert.ok(from.every((f) => f.startsWith("chunk-")), `${w} imports only chunks: ${from}`);
