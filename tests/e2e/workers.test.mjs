@@ -7,8 +7,8 @@
 // main plot (web/plotter.js): the screen shows its canvas; ?plot=page paints on the page.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { readFile } from "node:fs/promises";
-import { openPage, settle } from "./helpers.mjs";
+import { readFile, writeFile } from "node:fs/promises";
+import { figurePath, openPage, settle } from "./helpers.mjs";
 
 const WEB = new URL("../../web/", import.meta.url);
 
@@ -21,6 +21,26 @@ before(async () => {
 
 after(async () => {
   await session?.close();
+});
+
+test("the first plot waits for the page's bundle and the core wasm module only; its time is recorded", async () => {
+  const r = await page.evaluate(() => {
+    const m = performance.getEntriesByName("redraw", "measure")[0];
+    const end = m.startTime + m.duration;
+    const nav = performance.getEntriesByType("navigation")[0];
+    const files = performance
+      .getEntriesByType("resource")
+      .filter((e) => e.responseEnd <= end)
+      .map((e) => new URL(e.name).pathname.split("/").pop());
+    return { first_plot_ms: end, dom_content_loaded_ms: nav.domContentLoadedEventEnd, files };
+  });
+  const html = await readFile(new URL("../../dist/index.html", import.meta.url), "utf8");
+  const bundle = [...html.matchAll(/<link rel="modulepreload" href="([^"]+)"/g)].map((m) => m[1]).sort();
+  const js = r.files.filter((f) => f.endsWith(".js")).sort();
+  assert.deepEqual(js, bundle, `the JS before the first plot is app.js and its chunks: ${r.files}`);
+  assert.deepEqual(r.files.filter((f) => f.endsWith(".wasm")), ["groundvib-wasm_bg.wasm"], "only the core wasm module before the first plot");
+  assert.ok(!r.files.some((f) => f.startsWith("panels-")), "the panels' chunk comes after the first plot");
+  await writeFile(figurePath("first-load"), JSON.stringify({ note: "one load of the built page (as a figure, not a bound)", ...r, js_files: js.length }, null, 1));
 });
 
 test("the curves are computed in the pool, split across the workers, and merge to the one-piece curve", async () => {
