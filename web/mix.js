@@ -41,6 +41,12 @@ export function mixRefusal(e) {
  * Wire the mix table. `ctx`: {wasm, model, presets (the binding's presets().presets)}.
  * Returns {streams()} (the mix in use, [] for none).
  */
+/** A preset's label without its source in brackets: "Heavy truck (Benčat 1993)" → "Heavy truck". */
+function shortName(label) {
+  const i = label.indexOf(" (");
+  return i > 0 ? label.slice(0, i) : label;
+}
+
 export function setupMix({ wasm, model, presets }) {
   const $ = (id) => document.getElementById(id);
   const body = document.querySelector("#mix-table tbody");
@@ -101,7 +107,7 @@ export function setupMix({ wasm, model, presets }) {
       apply: (x) => write(current().map((s, j) => (j === i ? { ...s, [field]: x } : s))),
     });
     box.show(current()[i][field]);
-    return { td: cell([l, input, error]), box };
+    return { td: cell([l, input]), error, box };
   }
 
   function render() {
@@ -120,18 +126,22 @@ export function setupMix({ wasm, model, presets }) {
       const sel = document.createElement("select");
       sel.id = selId;
       sel.className = "mix-preset";
-      for (const p of vehicles) sel.add(new Option(p.label, p.key));
+      // the vehicle's name, without its source (which the title and the preset list give),
+      // so that it fits the column
+      for (const p of vehicles) sel.add(Object.assign(new Option(shortName(p.label), p.key), { title: p.label }));
       sel.add(new Option("custom (the sliders')", CUSTOM));
       sel.value = s.preset;
+      // the chosen vehicle's full label
+      const titled = () => (sel.title = sel.selectedOptions[0] ? sel.selectedOptions[0].title || sel.selectedOptions[0].text : "");
+      titled();
       sel.addEventListener("change", () => {
         const next = current().map((x, j) => (j === i ? { ...x, preset: sel.value } : x));
         const why = verdict(next);
         if (why) {
           note.textContent = why;
           sel.value = current()[i].preset;
-          return;
-        }
-        write(next);
+        } else write(next);
+        titled();
       });
       const flow = numberCell(i, "flow_per_hour", "flow, vehicles per hour", "decimal");
       const axles = numberCell(i, "axles", "axles per vehicle", "numeric");
@@ -145,9 +155,16 @@ export function setupMix({ wasm, model, presets }) {
         addButton.focus();
       });
       tr.append(th, cell([l, sel]), flow.td, axles.td, cell([remove]));
-      return { tr, flow: flow.box, axles: axles.box };
+      // the boxes' messages in a row of their own under the stream, across the table (in
+      // their cells they wrapped into a narrow column); empty, it takes no room
+      const errors = document.createElement("tr");
+      errors.className = "mix-errors";
+      const td = cell([flow.error, axles.error]);
+      td.colSpan = 5;
+      errors.append(td);
+      return { tr, errors, flow: flow.box, axles: axles.box };
     });
-    body.replaceChildren(...rows.map((r) => r.tr));
+    body.replaceChildren(...rows.flatMap((r) => [r.tr, r.errors]));
     table.hidden = list.length === 0;
     note.textContent = list.length
       ? `${list.length} stream${list.length > 1 ? "s" : ""}: the plot, its readouts and the CSV show their total (solid) and each stream dashed; the flow and axles boxes above are not used. ` +
@@ -166,7 +183,7 @@ export function setupMix({ wasm, model, presets }) {
       return;
     }
     write(next);
-    const sel = body.querySelector("tr:last-child select");
+    const sel = document.getElementById(`mix-preset-${next.length - 1}`);
     if (sel) sel.focus();
   });
 

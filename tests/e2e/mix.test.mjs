@@ -53,7 +53,7 @@ test("mix: car + truck, the legend, the total is the sum of the streams alone, t
   await commit(page, "#mix-axles-1", "5");
   await settle(page);
   // keyboard and screen-reader names
-  assert.equal(await page.getAttribute("#mix-table tbody tr:nth-child(2) .mix-remove", "aria-label"), "Remove stream 2");
+  assert.equal(await page.getAttribute("#mix-table tbody tr[data-index='1'] .mix-remove", "aria-label"), "Remove stream 2");
   // two streams fit the controls column (desktop and phone): nothing is cut off or scrolled
   const fit = await page.evaluate(() => {
     const t = document.getElementById("mix-table");
@@ -61,6 +61,11 @@ test("mix: car + truck, the legend, the total is the sum of the streams alone, t
   });
   assert.ok(fit.table <= fit.box + 1, `the mix table (${fit.table} px) fits its box (${fit.box} px)`);
   assert.equal(await page.textContent("label[for=mix-flow_per_hour-1]"), "Stream 2 flow, vehicles per hour");
+  // the vehicle's name fits its box; its full label (with the source) is the box's title
+  assert.deepEqual(
+    await page.$eval("#mix-preset-1", (s) => ({ text: s.selectedOptions[0].text, title: s.title })),
+    { text: "Heavy truck", title: "Heavy truck (Benčat 1993)" },
+  );
   const names = await legend();
   assert.equal(names[0], "total of 2 streams at a = 18 m", names.join(" | "));
   assert.ok(names.includes("stream 1: car, 1200 veh/h × 2 axles (u0 = 45 m) (dashed)"), names.join(" | "));
@@ -127,6 +132,13 @@ test("mix: a bad flow names the stream and the field and changes nothing; removi
   const error = await page.textContent("#mix-flow_per_hour-1-error");
   assert.match(error, /^Stream 2, flow \(vehicles\/h\): a flow of -3 vehicles per hour must be a finite number above 0/);
   assert.equal(await page.getAttribute("#mix-flow_per_hour-1", "aria-invalid"), "true");
+  // the message runs across the table, under its stream, not down the flow's narrow column
+  const geo = await page.evaluate(() => {
+    const e = document.getElementById("mix-flow_per_hour-1-error");
+    const box = (el) => el.getBoundingClientRect();
+    return { error: box(e).width, cell: box(document.getElementById("mix-flow_per_hour-1").closest("td")).width, row: e.closest("tr").previousElementSibling.dataset.index };
+  });
+  assert.ok(geo.error > 2.5 * geo.cell && geo.row === "1", `the message is ${geo.error} px wide under stream ${geo.row}; the flow's cell ${geo.cell} px`);
   assert.deepEqual((await curve()).psd, before.psd, "nothing redrawn");
   assert.equal(await page.evaluate(() => location.hash), hash, "the link unchanged");
   // an axle spacing out of range (u0 = v·3600/(flow·axles)) is the engine's to refuse too
@@ -135,9 +147,9 @@ test("mix: a bad flow names the stream and the field and changes nothing; removi
   await commit(page, "#mix-flow_per_hour-1", "150");
   await settle(page);
 
-  await page.click("#mix-table tbody tr:nth-child(2) .mix-remove");
+  await page.click("#mix-table tbody tr[data-index='1'] .mix-remove");
   await settle(page);
-  await page.click("#mix-table tbody tr:nth-child(1) .mix-remove");
+  await page.click("#mix-table tbody tr[data-index='0'] .mix-remove");
   await settle(page);
   assert.ok(await page.isHidden("#mix-table"));
   const after = await curve();
@@ -153,7 +165,7 @@ test("axe-core audit with a mix of two streams (one with a bad entry) and a band
   try {
     const p = audit.page;
     await settle(p);
-    assert.equal(await p.$$eval("#mix-table tbody tr", (trs) => trs.length), 2);
+    assert.equal(await p.$$eval("#mix-table tbody tr[data-index]", (trs) => trs.length), 2);
     await commit(p, "#mix-axles-0", "abc"); // an error message on show
     await settle(p);
     assert.match(await p.textContent("#mix-axles-0-error"), /^Stream 1, axles per vehicle: “abc” is not a number/);
