@@ -116,6 +116,12 @@ impl Canvas2d {
         })
     }
 
+    /// Whether a shape or text of `color` is painted: not on a dry surface ([`Surface::dry`]:
+    /// laid out only), nor when fully transparent.
+    fn paints(&self, color: BackendColor) -> bool {
+        !self.dry && color.alpha != 0.0
+    }
+
     fn fill(&mut self, color: BackendColor) {
         let c = css(color);
         if c != self.set.fill {
@@ -192,10 +198,7 @@ impl DrawingBackend for Canvas2d {
     }
 
     fn draw_pixel(&mut self, point: BackendCoord, color: BackendColor) -> Result<(), Failure> {
-        if self.dry {
-            return Ok(());
-        }
-        if color.alpha == 0.0 {
+        if !self.paints(color) {
             return Ok(());
         }
         self.fill(color);
@@ -210,10 +213,7 @@ impl DrawingBackend for Canvas2d {
         to: BackendCoord,
         style: &S,
     ) -> Result<(), Failure> {
-        if self.dry {
-            return Ok(());
-        }
-        if style.color().alpha == 0.0 {
+        if !self.paints(style.color()) {
             return Ok(());
         }
         let (a, b) = sharp(from, to);
@@ -232,10 +232,7 @@ impl DrawingBackend for Canvas2d {
         style: &S,
         fill: bool,
     ) -> Result<(), Failure> {
-        if self.dry {
-            return Ok(());
-        }
-        if style.color().alpha == 0.0 {
+        if !self.paints(style.color()) {
             return Ok(());
         }
         let (x, y) = (f64::from(upper_left.0), f64::from(upper_left.1));
@@ -256,10 +253,7 @@ impl DrawingBackend for Canvas2d {
         path: I,
         style: &S,
     ) -> Result<(), Failure> {
-        if self.dry {
-            return Ok(());
-        }
-        if style.color().alpha == 0.0 {
+        if !self.paints(style.color()) {
             return Ok(());
         }
         let mut path = path.into_iter();
@@ -280,10 +274,7 @@ impl DrawingBackend for Canvas2d {
         vert: I,
         style: &S,
     ) -> Result<(), Failure> {
-        if self.dry {
-            return Ok(());
-        }
-        if style.color().alpha == 0.0 {
+        if !self.paints(style.color()) {
             return Ok(());
         }
         let mut path = vert.into_iter();
@@ -307,10 +298,7 @@ impl DrawingBackend for Canvas2d {
         style: &S,
         fill: bool,
     ) -> Result<(), Failure> {
-        if self.dry {
-            return Ok(());
-        }
-        if style.color().alpha == 0.0 {
+        if !self.paints(style.color()) {
             return Ok(());
         }
         if fill {
@@ -342,11 +330,8 @@ impl DrawingBackend for Canvas2d {
         style: &S,
         pos: BackendCoord,
     ) -> Result<(), Failure> {
-        if self.dry {
-            return Ok(());
-        }
         let color = style.color();
-        if color.alpha == 0.0 {
+        if !self.paints(color) {
             return Ok(());
         }
         let (mut x, mut y) = (f64::from(pos.0), f64::from(pos.1));
