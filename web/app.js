@@ -22,6 +22,7 @@ import { setupPlot } from "./crosshair.js";
 import { setupReadouts } from "./readouts.js";
 import { setupLink } from "./link.js";
 import { setupShare } from "./share-view.js";
+import { plotCanvas } from "./share.js";
 import { setupRailway } from "./railway.js";
 import { setupTraffic } from "./traffic.js";
 import { mixRefusal, setupMix } from "./mix.js";
@@ -242,12 +243,8 @@ function start(wasm) {
         // the plot as shown, painted again on a new canvas (the page's is not, once the
         // plot worker paints it)
         plotImage: () => {
-          const dpr = plot.size();
-          const c = document.createElement("canvas");
-          c.width = canvas.width;
-          c.height = canvas.height;
-          explorer.draw_on(c, dpr);
-          return c.toDataURL("image/png");
+          const dpr = plot.size(); // sizes the canvas first
+          return plotCanvas(explorer, canvas.width, canvas.height, dpr).toDataURL("image/png");
         },
         traffic,
         href: () => (link.write(), location.href),

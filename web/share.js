@@ -198,12 +198,18 @@ export function readView(view, ctx) {
   return out;
 }
 
+/** The explorer's plot painted at pixel ratio `scale` on a new canvas of `width` × `height` pixels. */
+export function plotCanvas(explorer, width, height, scale) {
+  const c = document.createElement("canvas");
+  c.width = Math.max(1, Math.round(width));
+  c.height = Math.max(1, Math.round(height));
+  explorer.draw_on(c, scale);
+  return c;
+}
+
 /** Draw the explorer's plot at `scale` × the CSS size into an offscreen canvas; a PNG Blob. */
 export function plotPng(explorer, cssWidth, cssHeight, scale) {
-  const c = document.createElement("canvas");
-  c.width = Math.max(1, Math.round(cssWidth * scale));
-  c.height = Math.max(1, Math.round(cssHeight * scale));
-  explorer.draw_on(c, scale);
+  const c = plotCanvas(explorer, cssWidth * scale, cssHeight * scale, scale);
   return new Promise((resolve, reject) =>
     c.toBlob((b) => (b ? resolve(b) : reject(new Error("the browser made no PNG"))), "image/png"),
   );
