@@ -66,9 +66,9 @@ export function createPool(module, size, { plotter = null } = {}) {
   const url = new URL("./compute-worker.js", import.meta.url);
   const workers = Array.from({ length: size }, () => startWorker(url));
   const channels = plotter ? workers.map(() => new MessageChannel()) : [];
-  const ready = Promise.all([
-    ...workers.map((w, k) => (plotter ? w.call("init", { module, port: channels[k].port1 }, [channels[k].port1]) : w.call("init", { module }))),
-  ]).then(() => true);
+  const ready = Promise.all(
+    workers.map((w, k) => (plotter ? w.call("init", { module, port: channels[k].port1 }, [channels[k].port1]) : w.call("init", { module }))),
+  ).then(() => true);
   // The ports to the plot worker (a pool computes on without it, if it does not start; the
   // backend asks it to draw only once it has started: plotter.isReady()).
   if (plotter) plotter.connect(channels.map((c) => c.port2)).catch(() => {});
