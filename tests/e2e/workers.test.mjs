@@ -11,6 +11,13 @@ import { readFile, writeFile } from "node:fs/promises";
 import { figurePath, openPage, settle } from "./helpers.mjs";
 
 const WEB = new URL("../../web/", import.meta.url);
+const DIST = new URL("../../dist/", import.meta.url);
+
+/** The module preloads of the built dist/index.html, sorted. */
+async function builtPreloads() {
+  const html = await readFile(new URL("index.html", DIST), "utf8");
+  return [...html.matchAll(/<link rel="modulepreload" href="([^"]+)"/g)].map((m) => m[1]).sort();
+}
 
 let session, page;
 
@@ -34,8 +41,7 @@ test("the first plot waits for the page's bundle and the core wasm module only; 
       .map((e) => new URL(e.name).pathname.split("/").pop());
     return { first_plot_ms: end, dom_content_loaded_ms: nav.domContentLoadedEventEnd, files };
   });
-  const html = await readFile(new URL("../../dist/index.html", import.meta.url), "utf8");
-  const bundle = [...html.matchAll(/<link rel="modulepreload" href="([^"]+)"/g)].map((m) => m[1]).sort();
+  const bundle = await builtPreloads();
   const js = r.files.filter((f) => f.endsWith(".js")).sort();
   assert.deepEqual(js, bundle, `the JS before the first plot is app.js and its chunks: ${r.files}`);
   assert.deepEqual(r.files.filter((f) => f.endsWith(".wasm")), ["groundvib-wasm_bg.wasm"], "only the core wasm module before the first plot");
@@ -181,11 +187,9 @@ test("index.html preloads every module app.js imports and lists every worker scr
 });
 
 test("the built page is bundled: index.html preloads exactly app.js and the chunks it imports, and the worker scripts are bundled too", async () => {
-  const dist = new URL("../../dist/", import.meta.url);
-  const html = await readFile(new URL("index.html", dist), "utf8");
-  const preloaded = [...html.matchAll(/<link rel="modulepreload" href="([^"]+)"/g)].map((m) => m[1]).sort();
+  const preloaded = await builtPreloads();
   const imports = async (file) => {
-    const src = await readFile(new URL(file, dist), "utf8");
+    const src = await readFile(new URL(file, DIST), "utf8");
     return [...src.matchAll(/^import\s(?:[^;]*?from\s+)?"\.\/([\w.-]+\.js)"/gms)].map((m) => m[1]);
   };
   const app = (await imports("app.js")).sort();
