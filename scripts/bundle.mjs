@@ -7,7 +7,8 @@
 // `new Worker(new URL("./x-worker.js", import.meta.url))` still finds its script. The
 // unbundled modules stay in the site for the JS API (api.js), which other pages import.
 // index.html's module preloads of the unbundled files are replaced by preloads of app.js and the
-// chunks it imports, at the end of the head. Nothing is minified (the code stays readable in the browser's tools).
+// chunks it imports, at the end of the head. Nothing is minified (the code stays readable in
+// the browser's tools).
 //
 //   node scripts/bundle.mjs DIST_DIR      (scripts/build.sh runs it after each trunk build)
 import { build } from "esbuild";
