@@ -113,6 +113,70 @@ fn asinh(x: f64) -> f64 {
     r.copysign(x)
 }
 
+/// `e^x` written out so that it inlines into the quadrature's loops and vectorises with them
+/// (the C library's `exp` is an opaque call that stops both); within 2 ulp of `f64::exp`.
+///
+/// Cody–Waite reduction (Cody & Waite 1980, ch. 6; the split `ln 2 = LN2_HI + LN2_LO` of
+/// fdlibm's `e_exp.c`): `x = k ln 2 + r` with `k` the nearest integer to `x/ln 2`, found by
+/// adding and subtracting `1.5·2⁵²`, and `|r| ≤ ln 2 / 2`; then `e^r` by its Taylor series to
+/// degree 13 (truncation below `r¹⁴/14! < 5e-18` there), scaled by `2^k` built in the exponent
+/// bits. No branches: `x` is clamped to `[−709, 710]`, where `k = −1023` makes the scale
+/// exactly 0 and `k = 1024` makes it `+∞`.
+///
+/// Range: within 2 ulp of `f64::exp` for `−708.39 ≤ x ≤ 709.43`. From −708.74 to −708.39 the
+/// results are subnormal, rounded once; below −708.74 (`k = −1023`, where `e^x` is under the
+/// smallest normal number, 2.2e-308) it returns 0. Above 709.43 (`k = 1024`) it returns `+∞`
+/// (`f64::exp` overflows only beyond 709.78). NaN gives NaN.
+///
+/// ```
+/// # use groundvib_engine::quad::exp;
+/// assert_eq!(exp(0.0), 1.0);
+/// assert!((exp(1.0) - std::f64::consts::E).abs() <= 2.0 * f64::EPSILON * std::f64::consts::E);
+/// assert_eq!(exp(-800.0), 0.0);
+/// assert!(exp(f64::NAN).is_nan() && exp(f64::INFINITY).is_infinite());
+/// ```
+#[inline(always)]
+pub fn exp(x: f64) -> f64 {
+    // x/ln 2 = −1022.9 at LO (k = −1023, a zero scale) and 1024.3 at HI (k = 1024, an
+    // infinite scale); adding SHIFT = 1.5·2⁵² rounds to an integer; LN2_HI and LN2_LO are
+    // fdlibm's (the low 21 bits of LN2_HI are zero, so k·LN2_HI is exact); C holds 1/k!,
+    // k = 13 … 2.
+    const LO: f64 = -709.0;
+    const HI: f64 = 710.0;
+    const SHIFT: f64 = 6_755_399_441_055_744.0;
+    const LN2_HI: f64 = f64::from_bits(0x3fe6_2e42_fee0_0000);
+    const LN2_LO: f64 = f64::from_bits(0x3dea_39ef_3579_3c76);
+    const C: [f64; 12] = [
+        1.0 / 6_227_020_800.0,
+        1.0 / 479_001_600.0,
+        1.0 / 39_916_800.0,
+        1.0 / 3_628_800.0,
+        1.0 / 362_880.0,
+        1.0 / 40_320.0,
+        1.0 / 5_040.0,
+        1.0 / 720.0,
+        1.0 / 120.0,
+        1.0 / 24.0,
+        1.0 / 6.0,
+        0.5,
+    ];
+    // Clamps that keep NaN (a NaN compares false and passes through).
+    let xc = if x < LO { LO } else { x };
+    let xc = if xc > HI { HI } else { xc };
+    let t = xc * core::f64::consts::LOG2_E + SHIFT;
+    let kf = t - SHIFT;
+    let r = (xc - kf * LN2_HI) - kf * LN2_LO;
+    let mut p = C[0];
+    for c in &C[1..] {
+        p = p * r + c;
+    }
+    let er = (p * r + 1.0) * r + 1.0;
+    // t's low bits hold k (−1023 ≤ k ≤ 1024 here), so 2^k has the exponent field k + 1023:
+    // 0 (a zero scale) at k = −1023, 2047 (infinity) at k = 1024.
+    let k = t.to_bits().wrapping_sub(SHIFT.to_bits());
+    er * f64::from_bits(k.wrapping_add(1023) << 52)
+}
+
 /// One piece of the domain: `t` from `t0` to `t1` under `map`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Segment {
@@ -380,11 +444,11 @@ fn sample<I: Integrand + ?Sized>(
             let mut e = [0.0f64; 32];
             let mut ie = [0.0f64; 32];
             if c.abs() + h.abs() <= SPLIT_EXP_LIMIT {
-                let ec = c.exp();
+                let ec = exp(c);
                 let iec = 1.0 / ec;
                 let mut ed = [0.0f64; 16];
                 for (j, i) in (lo..hi).enumerate() {
-                    ed[j] = (h * gkp::X[i]).exp();
+                    ed[j] = exp(h * gkp::X[i]);
                 }
                 let mut ied = [0.0f64; 16];
                 for j in 0..np {
@@ -602,6 +666,56 @@ pub fn integrate_nested<I: Integrand + ?Sized>(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Distance in units in the last place between two positive finite doubles.
+    fn ulps(a: f64, b: f64) -> u64 {
+        a.to_bits().abs_diff(b.to_bits())
+    }
+
+    #[test]
+    fn exp_is_within_two_ulp_of_the_standard_library() {
+        // A dense sweep of the whole range, the neighbourhood of zero, and the points where
+        // the reduction changes k (odd multiples of ln2/2).
+        let mut worst = 0;
+        let n = 2_000_000;
+        for i in 0..=n {
+            let x = -708.39 + 1417.82 * i as f64 / n as f64;
+            worst = worst.max(ulps(exp(x), x.exp()));
+        }
+        for i in -100_000..=100_000 {
+            let x = i as f64 * 1e-6;
+            worst = worst.max(ulps(exp(x), x.exp()));
+        }
+        for k in -2040..=2040 {
+            let x = k as f64 * 0.5 * core::f64::consts::LN_2;
+            for d in [-1e-13, 0.0, 1e-13] {
+                if (-708.39..=709.43).contains(&(x + d)) {
+                    worst = worst.max(ulps(exp(x + d), (x + d).exp()));
+                }
+            }
+        }
+        assert!(worst <= 2, "worst {worst} ulp");
+    }
+
+    #[test]
+    fn exp_ends_and_special_values() {
+        assert_eq!(exp(0.0), 1.0);
+        assert_eq!(exp(-0.0), 1.0);
+        assert!(ulps(exp(-708.0), (-708.0f64).exp()) <= 2);
+        assert!(ulps(exp(709.0), 709.0f64.exp()) <= 2);
+        assert!(ulps(exp(-708.3), (-708.3f64).exp()) <= 2);
+        // Subnormal results, rounded once, then zero.
+        let sub = exp(-708.6);
+        assert!(sub > 0.0 && (sub / (-708.6f64).exp() - 1.0).abs() < 1e-12);
+        assert_eq!(exp(-708.8), 0.0);
+        assert!(ulps(exp(709.43), 709.43f64.exp()) <= 2);
+        assert_eq!(exp(-1e300), 0.0);
+        assert_eq!(exp(f64::NEG_INFINITY), 0.0);
+        assert_eq!(exp(709.44), f64::INFINITY);
+        assert_eq!(exp(1e300), f64::INFINITY);
+        assert_eq!(exp(f64::INFINITY), f64::INFINITY);
+        assert!(exp(f64::NAN).is_nan());
+    }
 
     #[test]
     fn asinh_matches_the_standard_library() {

@@ -27,7 +27,7 @@ use crate::model::train::{Railway, TrainStream};
 use crate::model::vehicle::GainPoly;
 use crate::model::vehicle::{Vehicle, VehicleModes};
 use crate::params::Params;
-use crate::quad::{integrate, integrate_nested, Integral, Integrand, Map, Pointwise, Segment};
+use crate::quad::{exp, integrate, integrate_nested, Integral, Integrand, Map, Pointwise, Segment};
 use crate::tolerances::{
     BROADSIDE_WIDTH_SIGMAS, FEATURE_KEEP_FRACTION, GROUND_MAX_EVALS, GROUND_REL_TOL,
     ROUGHNESS_CORE_FRACTION, TAIL_EXPONENT,
@@ -745,7 +745,7 @@ impl Integrand for Eq6Closed {
             }
             let mut decay = [0.0f64; CHUNK];
             for i in 0..n {
-                decay[i] = exponent[i].exp();
+                decay[i] = exp(exponent[i]);
             }
             if self.power2 && self.gain.is_road() {
                 // The default case, without branches (the loop vectorises).
