@@ -116,12 +116,13 @@ fn asinh(x: f64) -> f64 {
 /// `e^x` written out so that it inlines into the quadrature's loops and vectorises with them
 /// (the C library's `exp` is an opaque call that stops both); within 2 ulp of `f64::exp`.
 ///
-/// Cody–Waite reduction (Cody & Waite 1980, ch. 6; the split `ln 2 = LN2_HI + LN2_LO` of
-/// fdlibm's `e_exp.c`): `x = k ln 2 + r` with `k` the nearest integer to `x/ln 2`, found by
-/// adding and subtracting `1.5·2⁵²`, and `|r| ≤ ln 2 / 2`; then `e^r` by its Taylor series to
-/// degree 13 (truncation below `r¹⁴/14! < 5e-18` there), scaled by `2^k` built in the exponent
-/// bits. No branches: `x` is clamped to `[−709, 710]`, where `k = −1023` makes the scale
-/// exactly 0 and `k = 1024` makes it `+∞`.
+/// fdlibm's `e_exp.c` (Sun Microsystems 1993; the method of Tang 1989 without its table),
+/// without branches: `x = k ln 2 + r` with `k` the nearest integer to `x/ln 2` (found by adding
+/// and subtracting `1.5·2⁵²`) and `|r| ≤ ln 2 / 2`, kept as `hi − lo` (Cody–Waite: `ln 2` split
+/// in two); then `e^r = 1 + 2r/(2 − R(r))` with fdlibm's degree-10 Remez fit `R` (error below
+/// 2⁻⁵⁹ there), written as `1 − ((lo − r c/(2 − c)) − hi)`, `c = r − r² P(r²)`; then the scale
+/// `2^k` built in the exponent bits. `x` is clamped to `[−709, 710]`, where `k = −1023` makes
+/// the scale exactly 0 and `k = 1024` makes it `+∞`.
 ///
 /// Range: within 2 ulp of `f64::exp` for `−708.39 ≤ x ≤ 709.43`. From −708.74 to −708.39 the
 /// results are subnormal, rounded once; below −708.74 (`k = −1023`, where `e^x` is under the
@@ -138,39 +139,29 @@ fn asinh(x: f64) -> f64 {
 #[inline(always)]
 pub fn exp(x: f64) -> f64 {
     // x/ln 2 = −1022.9 at LO (k = −1023, a zero scale) and 1024.3 at HI (k = 1024, an
-    // infinite scale); adding SHIFT = 1.5·2⁵² rounds to an integer; LN2_HI and LN2_LO are
-    // fdlibm's (the low 21 bits of LN2_HI are zero, so k·LN2_HI is exact); C holds 1/k!,
-    // k = 13 … 2.
+    // infinite scale); adding SHIFT = 1.5·2⁵² rounds to an integer; LN2_HI, LN2_LO and P1–P5
+    // are fdlibm's (the low 21 bits of LN2_HI are zero, so k·LN2_HI is exact).
     const LO: f64 = -709.0;
     const HI: f64 = 710.0;
     const SHIFT: f64 = 6_755_399_441_055_744.0;
     const LN2_HI: f64 = f64::from_bits(0x3fe6_2e42_fee0_0000);
     const LN2_LO: f64 = f64::from_bits(0x3dea_39ef_3579_3c76);
-    const C: [f64; 12] = [
-        1.0 / 6_227_020_800.0,
-        1.0 / 479_001_600.0,
-        1.0 / 39_916_800.0,
-        1.0 / 3_628_800.0,
-        1.0 / 362_880.0,
-        1.0 / 40_320.0,
-        1.0 / 5_040.0,
-        1.0 / 720.0,
-        1.0 / 120.0,
-        1.0 / 24.0,
-        1.0 / 6.0,
-        0.5,
-    ];
+    const P1: f64 = f64::from_bits(0x3fc5_5555_5555_553e);
+    const P2: f64 = f64::from_bits(0xbf66_c16c_16be_bd93);
+    const P3: f64 = f64::from_bits(0x3f11_566a_af25_de2c);
+    const P4: f64 = f64::from_bits(0xbebb_bd41_c5d2_6bf1);
+    const P5: f64 = f64::from_bits(0x3e66_3769_72be_a4d0);
     // Clamps that keep NaN (a NaN compares false and passes through).
     let xc = if x < LO { LO } else { x };
     let xc = if xc > HI { HI } else { xc };
     let t = xc * core::f64::consts::LOG2_E + SHIFT;
     let kf = t - SHIFT;
-    let r = (xc - kf * LN2_HI) - kf * LN2_LO;
-    let mut p = C[0];
-    for c in &C[1..] {
-        p = p * r + c;
-    }
-    let er = (p * r + 1.0) * r + 1.0;
+    let hi = xc - kf * LN2_HI;
+    let lo = kf * LN2_LO;
+    let r = hi - lo;
+    let r2 = r * r;
+    let c = r - r2 * (P1 + r2 * (P2 + r2 * (P3 + r2 * (P4 + r2 * P5))));
+    let er = 1.0 - ((lo - (r * c) / (2.0 - c)) - hi);
     // t's low bits hold k (−1023 ≤ k ≤ 1024 here), so 2^k has the exponent field k + 1023:
     // 0 (a zero scale) at k = −1023, 2047 (infinity) at k = 1024.
     let k = t.to_bits().wrapping_sub(SHIFT.to_bits());
