@@ -27,15 +27,20 @@ if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
     rustup target add wasm32-unknown-unknown
 fi
 
-# wasm-bindgen-cli must equal the wasm-bindgen crate in Cargo.lock.
+# wasm-bindgen-cli must equal the wasm-bindgen crate in Cargo.lock. Both tools are built
+# without their default features, which are only TLS (and Trunk's update check): the build
+# downloads nothing (Trunk.toml: offline) and the test runner talks to ChromeDriver over plain
+# HTTP on loopback. That leaves out rustls, ring and aws-lc: on a fresh 2-core machine the two
+# installs took 5.2 and 13.3 minutes, against 6.3 and 16.1 with the defaults (other builds ran
+# beside both).
 WB_VERSION=$(awk '/^name = "wasm-bindgen"$/ { getline; gsub(/version = |"/, ""); print; exit }' Cargo.lock)
 if [ "$(wasm-bindgen --version 2>/dev/null | awk '{print $2}')" != "${WB_VERSION}" ]; then
     log "installing wasm-bindgen-cli ${WB_VERSION} (a few minutes)"
-    cargo install wasm-bindgen-cli --version "${WB_VERSION}" --force
+    cargo install wasm-bindgen-cli --version "${WB_VERSION}" --no-default-features --force
 fi
 if [ "$(trunk --version 2>/dev/null | awk '{print $2}')" != "${TRUNK_VERSION}" ]; then
     log "installing trunk ${TRUNK_VERSION} (several minutes)"
-    cargo install trunk --version "${TRUNK_VERSION}" --locked --force
+    cargo install trunk --version "${TRUNK_VERSION}" --locked --no-default-features --force
 fi
 
 # Browser and driver for the wasm tests and the end-to-end test.
