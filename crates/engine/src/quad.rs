@@ -116,10 +116,9 @@ fn asinh(x: f64) -> f64 {
 /// `e^x` written out so that it inlines into the quadrature's loops and vectorises with them
 /// (the C library's `exp` is an opaque call that stops both); within 2 ulp of `f64::exp`.
 ///
-/// fdlibm's `e_exp.c` (Sun Microsystems 1993; the method of Tang 1989 without its table),
-/// without branches: `x = k ln 2 + r` with `k` the nearest integer to `x/ln 2` (found by adding
-/// and subtracting `1.5·2⁵²`) and `|r| ≤ ln 2 / 2`, kept as `hi − lo` (Cody–Waite: `ln 2` split
-/// in two); then `e^r = 1 + 2r/(2 − R(r))` with fdlibm's degree-10 Remez fit `R` (error below
+/// fdlibm's `e_exp.c` (Sun Microsystems 1993), without branches: `x = k ln 2 + r` with `k` the
+/// nearest integer to `x/ln 2` (found by adding and subtracting `1.5·2⁵²`) and `|r| ≤ ln 2 / 2`,
+/// kept as `hi − lo` (Cody–Waite: `ln 2` split in two); then `e^r = 1 + 2r/(2 − R(r))` with fdlibm's degree-10 Remez fit `R` (error below
 /// 2⁻⁵⁹ there), written as `1 − ((lo − r c/(2 − c)) − hi)`, `c = r − r² P(r²)`; then the scale
 /// `2^k` built in the exponent bits. `x` is clamped to `[−709, 710]`, where `k = −1023` makes
 /// the scale exactly 0 and `k = 1024` makes it `+∞`.
