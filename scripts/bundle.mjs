@@ -17,7 +17,7 @@ import { join, basename } from "node:path";
 import { tmpdir } from "node:os";
 
 /** The scripts a browser starts: the page's module and each worker's. */
-export const ENTRIES = ["app.js", "compute-worker.js", "plot-worker.js", "teach-worker.js", "measured-worker.js", "decide-worker.js", "uncertain-worker.js"];
+export const ENTRIES = ["app.js", "boot.js", "compute-worker.js", "plot-worker.js", "teach-worker.js", "measured-worker.js", "decide-worker.js", "uncertain-worker.js"];
 
 const dist = process.argv[2];
 if (!dist) {

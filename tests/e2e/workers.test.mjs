@@ -30,7 +30,7 @@ after(async () => {
   await session?.close();
 });
 
-test("the first plot waits for the page's bundle and the core wasm module only; its time is recorded", async () => {
+test("the first plot waits for the page's bundle, its boot script and the core wasm module only; its time is recorded", async () => {
   const r = await page.evaluate(() => {
     const m = performance.getEntriesByName("redraw", "measure")[0];
     const end = m.startTime + m.duration;
@@ -41,9 +41,10 @@ test("the first plot waits for the page's bundle and the core wasm module only; 
       .map((e) => new URL(e.name).pathname.split("/").pop());
     return { first_plot_ms: end, dom_content_loaded_ms: nav.domContentLoadedEventEnd, files };
   });
-  const bundle = await builtPreloads();
+  // web/boot.js starts the wasm module's compile during the parse; it imports app.js's chunks only
+  const bundle = [...(await builtPreloads()), "boot.js"].sort();
   const js = r.files.filter((f) => f.endsWith(".js")).sort();
-  assert.deepEqual(js, bundle, `the JS before the first plot is app.js and its chunks: ${r.files}`);
+  assert.deepEqual(js, bundle, `the JS before the first plot is boot.js, app.js and its chunks: ${r.files}`);
   assert.deepEqual(r.files.filter((f) => f.endsWith(".wasm")), ["groundvib-wasm_bg.wasm"], "only the core wasm module before the first plot");
   assert.ok(!r.files.some((f) => f.startsWith("panels-")), "the panels' chunk comes after the first plot");
   await writeFile(figurePath("first-load"), JSON.stringify({ note: "one load of the built page (as a figure, not a bound)", ...r, js_files: js.length }, null, 1));
