@@ -41,6 +41,10 @@ async function openEverything(page) {
 /** The page's width against the window's, and the elements that stick out on the right. */
 function overflow(page) {
   return page.evaluate(() => {
+    // Open panels off screen skip their rendering (content-visibility: auto, web/style.css)
+    // and keep the layout they last had on screen: each is laid out here as when scrolled to.
+    const skipping = [...document.querySelectorAll(".teach > details, #measured")];
+    for (const el of skipping) el.style.contentVisibility = "visible";
     const out = [];
     for (const el of document.querySelectorAll("body *")) {
       const r = el.getBoundingClientRect();
@@ -53,7 +57,9 @@ function overflow(page) {
       }
       if (!scrolls) out.push(`${el.tagName.toLowerCase()}${el.id ? `#${el.id}` : ""}${el.className ? `.${String(el.className).replace(/ /g, ".")}` : ""} to ${Math.round(r.right)} px`);
     }
-    return { scrollWidth: document.documentElement.scrollWidth, innerWidth, clientWidth: document.documentElement.clientWidth, out: out.slice(0, 10) };
+    const o = { scrollWidth: document.documentElement.scrollWidth, innerWidth, clientWidth: document.documentElement.clientWidth, out: out.slice(0, 10) };
+    for (const el of skipping) el.style.contentVisibility = "";
+    return o;
   });
 }
 
