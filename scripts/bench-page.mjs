@@ -4,7 +4,9 @@
 // driven in one headless Chromium, in alternating rounds so that both see the same machine.
 //
 //   node scripts/bench-page.mjs [--reference DIR] [--new DIR] [--steps 40] [--rounds 4]
-//                               [--loads 6] [--skip-file] [--out target/e2e/bench-page.json]
+//                               [--loads 6] [--skip-file] [--first-only] [--out target/e2e/bench-page.json]
+//
+// --first-only: the first loads alone (no stepping, no file), e.g. `--loads 20 --first-only`.
 //
 // Every figure is measured the same way on both pages, from outside the page's own code:
 //  * redraw: from the `input` event of a keyboard step of the speed slider (its timeStamp)
@@ -254,8 +256,10 @@ async function main() {
       per[k].wasm_before_first_plot_raw_bytes = w.reduce((s, x) => s + x.raw_bytes, 0);
       per[k].wasm_before_first_plot_gzip9_bytes = w.reduce((s, x) => s + x.gzip9_bytes, 0);
     }
+    const firstOnly = flag("first-only");
     // ---- stepping: plain page, then every panel open, alternating rounds ------------------
     const pages = {};
+    if (!firstOnly) {
     for (const k of ["reference", "new"]) pages[k] = await openBuild(browser, servers[k].url);
     const plain = { reference: [], new: [] };
     for (let r = 0; r < ROUNDS; r++) {
@@ -281,8 +285,9 @@ async function main() {
       per[k].longest_key_event_stepping_panels_ms = round(max(panels[k].keyEvents));
       await pages[k].context.close();
     }
+    }
     // ---- a large records file, read and analysed ------------------------------------------
-    if (!flag("skip-file")) {
+    if (!flag("skip-file") && !firstOnly) {
       const tmp = await mkdtemp(join(tmpdir(), "groundvib-bench-"));
       try {
         const path = join(tmp, "records-400k.csv");
@@ -304,18 +309,18 @@ async function main() {
   result.reference = per.reference;
   result.new = per.new;
   const ratio = (a, b) => round(per.new[a] / per.reference[a], 2);
-  result.ratios = {
-    redraw_plain: ratio("redraw_plain_median_ms"),
-    redraw_panels: ratio("redraw_panels_median_ms"),
-    first_plot: ratio("first_plot_ms"),
-  };
+  result.ratios = flag("first-only")
+    ? { first_plot: ratio("first_plot_ms") }
+    : { redraw_plain: ratio("redraw_plain_median_ms"), redraw_panels: ratio("redraw_panels_median_ms"), first_plot: ratio("first_plot_ms") };
   await writeFile(OUT, JSON.stringify(result, null, 1));
   const row = (name, f) => console.log(`${name.padEnd(58)} ${String(f(per.reference)).padStart(10)} ${String(f(per.new)).padStart(10)}`);
   console.log(`${"".padEnd(58)} ${"reference".padStart(10)} ${"new".padStart(10)}`);
-  row("redraw median, plain page (ms)", (p) => p.redraw_plain_median_ms);
-  row("redraw median, every panel open + a pin (ms)", (p) => p.redraw_panels_median_ms);
-  row("longest main-thread task stepping, panels open (ms)", (p) => p.longest_task_stepping_panels_ms);
-  row("longest keyboard event stepping, panels open (ms)", (p) => p.longest_key_event_stepping_panels_ms);
+  if (!flag("first-only")) {
+    row("redraw median, plain page (ms)", (p) => p.redraw_plain_median_ms);
+    row("redraw median, every panel open + a pin (ms)", (p) => p.redraw_panels_median_ms);
+    row("longest main-thread task stepping, panels open (ms)", (p) => p.longest_task_stepping_panels_ms);
+    row("longest keyboard event stepping, panels open (ms)", (p) => p.longest_key_event_stepping_panels_ms);
+  }
   if (per.new.records_file) {
     row("longest main-thread task, 400k-row file read+analysed (ms)", (p) => round(p.records_file.longest_task_ms));
     row("  file chosen to analysed (ms)", (p) => p.records_file.read_and_analysis_ms);
