@@ -135,6 +135,38 @@ test("touch targets on a phone: inputs, buttons, selects, slider thumbs and disc
   }
 });
 
+test("focus rings fit inside the panels that skip rendering off screen (their paint is clipped to their padding box)", async () => {
+  const s = await open({});
+  const { page } = s;
+  await openEverything(page);
+  const clipped = await page.evaluate(() => {
+    // the focus ring of web/style.css: a 3 px outline 2 px outside the element
+    const RING = 5;
+    const out = [];
+    let checked = 0;
+    for (const box of document.querySelectorAll(".teach > details[open], #measured")) {
+      if (getComputedStyle(box).contentVisibility !== "auto") out.push(`${box.id}: content-visibility is not auto`);
+      const b = box.getBoundingClientRect();
+      const pad = { left: b.left + box.clientLeft, top: b.top + box.clientTop, right: b.left + box.clientLeft + box.clientWidth, bottom: b.top + box.clientTop + box.clientHeight };
+      for (const el of box.querySelectorAll("button, input, select, textarea, summary, a[href], [tabindex], label.file-button")) {
+        const r = el.getBoundingClientRect();
+        if (r.width === 0 || r.height === 0 || getComputedStyle(el).visibility === "hidden") continue;
+        // inside a box that scrolls or clips on its own: its ring is that box's to show
+        let inner = false;
+        for (let p = el.parentElement; p && p !== box; p = p.parentElement) if (getComputedStyle(p).overflowX !== "visible") inner = true;
+        if (inner) continue;
+        checked++;
+        if (r.left - RING < pad.left - 0.5 || r.right + RING > pad.right + 0.5 || r.top - RING < pad.top - 0.5 || r.bottom + RING > pad.bottom + 0.5) {
+          out.push(`${el.tagName.toLowerCase()}#${el.id || "?"} in ${box.id}: ${Math.round(r.left - pad.left)} / ${Math.round(pad.right - r.right)} / ${Math.round(r.top - pad.top)} / ${Math.round(pad.bottom - r.bottom)} px from the left / right / top / bottom`);
+        }
+      }
+    }
+    return { out, checked };
+  });
+  assert.ok(clipped.checked > 20, `${clipped.checked} focusable elements checked`);
+  assert.deepEqual(clipped.out, [], "focus rings clipped by a panel's paint containment");
+});
+
 test("with any of the six main sliders in view, at least 60 % of the plot's height is on screen, at every width from 320 px", async () => {
   const s = await open({ size: "desktop" });
   const { page } = s;
