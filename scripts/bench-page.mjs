@@ -43,6 +43,7 @@ const BUILDS = { reference: opt("reference", "/work/bench/dist-fd35d23"), new: o
 const STEPS = Number(opt("steps", 40));
 const ROUNDS = Number(opt("rounds", 4));
 const LOADS = Number(opt("loads", 6));
+const FIRST_ONLY = flag("first-only");
 const OUT = opt("out", `${ROOT}target/e2e/bench-page.json`);
 const VIEW = { viewport: { width: 1280, height: 800 }, deviceScaleFactor: 2 };
 
@@ -256,38 +257,37 @@ async function main() {
       per[k].wasm_before_first_plot_raw_bytes = w.reduce((s, x) => s + x.raw_bytes, 0);
       per[k].wasm_before_first_plot_gzip9_bytes = w.reduce((s, x) => s + x.gzip9_bytes, 0);
     }
-    const firstOnly = flag("first-only");
     // ---- stepping: plain page, then every panel open, alternating rounds ------------------
-    const pages = {};
-    if (!firstOnly) {
-    for (const k of ["reference", "new"]) pages[k] = await openBuild(browser, servers[k].url);
-    const plain = { reference: [], new: [] };
-    for (let r = 0; r < ROUNDS; r++) {
-      for (const k of ["reference", "new"]) plain[k].push(...(await step(pages[k].page, Math.ceil(STEPS / ROUNDS))).latency);
-    }
-    for (const k of ["reference", "new"]) await openPanels(pages[k].page);
-    const panels = { reference: { latency: [], longtasks: [], keyEvents: [] }, new: { latency: [], longtasks: [], keyEvents: [] } };
-    for (let r = 0; r < ROUNDS; r++) {
+    if (!FIRST_ONLY) {
+      const pages = {};
+      for (const k of ["reference", "new"]) pages[k] = await openBuild(browser, servers[k].url);
+      const plain = { reference: [], new: [] };
+      for (let r = 0; r < ROUNDS; r++) {
+        for (const k of ["reference", "new"]) plain[k].push(...(await step(pages[k].page, Math.ceil(STEPS / ROUNDS))).latency);
+      }
+      for (const k of ["reference", "new"]) await openPanels(pages[k].page);
+      const panels = { reference: { latency: [], longtasks: [], keyEvents: [] }, new: { latency: [], longtasks: [], keyEvents: [] } };
+      for (let r = 0; r < ROUNDS; r++) {
+        for (const k of ["reference", "new"]) {
+          const s = await step(pages[k].page, Math.ceil(STEPS / ROUNDS));
+          for (const f of ["latency", "longtasks", "keyEvents"]) panels[k][f].push(...s[f]);
+        }
+      }
       for (const k of ["reference", "new"]) {
-        const s = await step(pages[k].page, Math.ceil(STEPS / ROUNDS));
-        for (const f of ["latency", "longtasks", "keyEvents"]) panels[k][f].push(...s[f]);
+        per[k].redraw_plain_median_ms = round(median(plain[k]));
+        per[k].redraw_plain_samples = plain[k].length;
+        per[k].redraw_plain_all_ms = plain[k].map((x) => round(x));
+        per[k].redraw_panels_median_ms = round(median(panels[k].latency));
+        per[k].redraw_panels_samples = panels[k].latency.length;
+        per[k].redraw_panels_all_ms = panels[k].latency.map((x) => round(x));
+        per[k].longest_task_stepping_panels_ms = round(max(panels[k].longtasks));
+        per[k].long_tasks_stepping_panels = panels[k].longtasks.length;
+        per[k].longest_key_event_stepping_panels_ms = round(max(panels[k].keyEvents));
+        await pages[k].context.close();
       }
     }
-    for (const k of ["reference", "new"]) {
-      per[k].redraw_plain_median_ms = round(median(plain[k]));
-      per[k].redraw_plain_samples = plain[k].length;
-      per[k].redraw_plain_all_ms = plain[k].map((x) => round(x));
-      per[k].redraw_panels_median_ms = round(median(panels[k].latency));
-      per[k].redraw_panels_samples = panels[k].latency.length;
-      per[k].redraw_panels_all_ms = panels[k].latency.map((x) => round(x));
-      per[k].longest_task_stepping_panels_ms = round(max(panels[k].longtasks));
-      per[k].long_tasks_stepping_panels = panels[k].longtasks.length;
-      per[k].longest_key_event_stepping_panels_ms = round(max(panels[k].keyEvents));
-      await pages[k].context.close();
-    }
-    }
     // ---- a large records file, read and analysed ------------------------------------------
-    if (!flag("skip-file") && !firstOnly) {
+    if (!flag("skip-file") && !FIRST_ONLY) {
       const tmp = await mkdtemp(join(tmpdir(), "groundvib-bench-"));
       try {
         const path = join(tmp, "records-400k.csv");
@@ -309,13 +309,13 @@ async function main() {
   result.reference = per.reference;
   result.new = per.new;
   const ratio = (a, b) => round(per.new[a] / per.reference[a], 2);
-  result.ratios = flag("first-only")
+  result.ratios = FIRST_ONLY
     ? { first_plot: ratio("first_plot_ms") }
     : { redraw_plain: ratio("redraw_plain_median_ms"), redraw_panels: ratio("redraw_panels_median_ms"), first_plot: ratio("first_plot_ms") };
   await writeFile(OUT, JSON.stringify(result, null, 1));
   const row = (name, f) => console.log(`${name.padEnd(58)} ${String(f(per.reference)).padStart(10)} ${String(f(per.new)).padStart(10)}`);
   console.log(`${"".padEnd(58)} ${"reference".padStart(10)} ${"new".padStart(10)}`);
-  if (!flag("first-only")) {
+  if (!FIRST_ONLY) {
     row("redraw median, plain page (ms)", (p) => p.redraw_plain_median_ms);
     row("redraw median, every panel open + a pin (ms)", (p) => p.redraw_panels_median_ms);
     row("longest main-thread task stepping, panels open (ms)", (p) => p.longest_task_stepping_panels_ms);
