@@ -25,15 +25,34 @@ export function figurePath(name) {
 }
 
 /**
+ * Run `fn()` with every panel rendered. An open panel off screen skips its rendering
+ * (`content-visibility: auto`, web/style.css) and keeps the layout it last had on screen; a
+ * full-page screenshot or a check of the whole page's layout needs each laid out and painted
+ * as a reader scrolling to it sees it.
+ */
+export async function withEveryPanelRendered(page, fn) {
+  const set = (value) =>
+    page.evaluate((v) => {
+      for (const el of document.querySelectorAll(".teach > details, #measured")) el.style.contentVisibility = v;
+    }, value);
+  await set("visible");
+  try {
+    return await fn();
+  } finally {
+    await set("");
+  }
+}
+
+/**
  * A full-page screenshot as target/e2e/<name>-<desktop|phone>.png (at the desktop size also
- * as <name>.png, the name the docs use).
+ * as <name>.png, the name the docs use), every panel rendered.
  */
 export async function screenshot(page, name, size = VIEWPORT) {
   const path = `${OUT}/${name}-${size}.png`;
   // from the top: a sticky plot (narrow screens) is then drawn in its place, not over the page
   const y = await page.evaluate(() => scrollY);
   await page.evaluate(() => scrollTo(0, 0));
-  await page.screenshot({ path, fullPage: true });
+  await withEveryPanelRendered(page, () => page.screenshot({ path, fullPage: true }));
   await page.evaluate((top) => scrollTo(0, top), y);
   if (size === "desktop") await copyFile(path, `${OUT}/${name}.png`);
   return path;

@@ -6,7 +6,7 @@
 // are on the first screen. Screenshots: target/e2e/layout-phone*.png, layout-desktop.png.
 import { test, after } from "node:test";
 import assert from "node:assert/strict";
-import { OUT, ROOT, openPage, settle } from "./helpers.mjs";
+import { OUT, ROOT, openPage, settle, withEveryPanelRendered } from "./helpers.mjs";
 
 const SLIDERS = ["v", "u0", "xi1", "xi2", "damping", "a"];
 const PANELS = ["all-params", "chain", "bands", "distance", "synth", "plot-table-box"];
@@ -40,11 +40,7 @@ async function openEverything(page) {
 
 /** The page's width against the window's, and the elements that stick out on the right. */
 function overflow(page) {
-  return page.evaluate(() => {
-    // Open panels off screen skip their rendering (content-visibility: auto, web/style.css)
-    // and keep the layout they last had on screen: each is laid out here as when scrolled to.
-    const skipping = [...document.querySelectorAll(".teach > details, #measured")];
-    for (const el of skipping) el.style.contentVisibility = "visible";
+  return withEveryPanelRendered(page, () => page.evaluate(() => {
     const out = [];
     for (const el of document.querySelectorAll("body *")) {
       const r = el.getBoundingClientRect();
@@ -57,10 +53,8 @@ function overflow(page) {
       }
       if (!scrolls) out.push(`${el.tagName.toLowerCase()}${el.id ? `#${el.id}` : ""}${el.className ? `.${String(el.className).replace(/ /g, ".")}` : ""} to ${Math.round(r.right)} px`);
     }
-    const o = { scrollWidth: document.documentElement.scrollWidth, innerWidth, clientWidth: document.documentElement.clientWidth, out: out.slice(0, 10) };
-    for (const el of skipping) el.style.contentVisibility = "";
-    return o;
-  });
+    return { scrollWidth: document.documentElement.scrollWidth, innerWidth, clientWidth: document.documentElement.clientWidth, out: out.slice(0, 10) };
+  }));
 }
 
 function assertNoOverflow(o, what) {
@@ -80,7 +74,7 @@ test("a phone (390 × 844, dpr 3) and a 320 px screen: nothing overflows sideway
   await page.screenshot({ path: `${OUT}/layout-phone.png` });
   await openEverything(page);
   assertNoOverflow(await overflow(page), "390 px, every panel open");
-  await page.screenshot({ path: `${OUT}/layout-phone-panels.png`, fullPage: true });
+  await withEveryPanelRendered(page, () => page.screenshot({ path: `${OUT}/layout-phone-panels.png`, fullPage: true }));
   // spectra after records, and a fit (its result table)
   await page.setInputFiles("#measured-file", `${ROOT}tests/data/records/site_spectra.csv`);
   await page.waitForFunction(() => document.getElementById("measured").dataset.state === "analysed", null, { timeout: 60_000 });
