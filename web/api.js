@@ -102,7 +102,7 @@ export async function mount(element, options = {}) {
 
   const listeners = new Set();
   if (typeof options.onChange === "function") listeners.add(options.onChange);
-  const explorer = new wasm.Explorer(canvas);
+  let layout = null; // the last drawing's (wasm render: stateless over its scene)
   let box = null;
   let frame = 0;
   let changed = false;
@@ -123,10 +123,11 @@ export async function mount(element, options = {}) {
     canvas.width = Math.max(1, Math.round(box[0] * dpr));
     canvas.height = Math.max(1, Math.round(box[1] * dpr));
     display.dpr = pixelRatio(limits);
-    summary = explorer.update(params, { ...display, railway });
+    layout = wasm.render(canvas, { params, options: { ...display, railway } });
+    summary = layout.summary;
     if (changed) {
       changed = false;
-      const event = { params: { ...params }, railway: railway && { ...railway }, curve: explorer.curve() };
+      const event = { params: { ...params }, railway: railway && { ...railway }, curve: layout.curve };
       for (const fn of listeners) fn(event);
     }
   }
@@ -169,7 +170,7 @@ export async function mount(element, options = {}) {
     getRailway: () => (railway ? { ...railway } : null),
     setRailway,
     getSummary: () => summary,
-    getCurve: () => explorer.curve(),
+    getCurve: () => (layout ? layout.curve : null),
     on(name, fn) {
       if (name !== "change") throw new Error(`on: unknown event \`${name}\` (only "change")`);
       listeners.add(fn);
@@ -181,7 +182,6 @@ export async function mount(element, options = {}) {
       resize.disconnect();
       listeners.clear();
       root.remove();
-      explorer.free();
     },
   };
 }

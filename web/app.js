@@ -7,13 +7,14 @@
 // canvas cannot be handed to a worker); each view module follows the model.
 import { coreModule, loadWasm } from "./wasm.js";
 import { createPool, poolSize } from "./pool.js";
-import { mirrored, plotWorkerPossible, startPlotter } from "./plotter.js";
+import { plotWorkerPossible, startPlotter } from "./plotter.js";
 import { startWorker } from "./worker-rpc.js";
 import { pixelRatio } from "./limits.js";
 import { messageOf } from "./format.js";
 import { createModel } from "./model.js";
-import { bindingChecks, explorerBackend } from "./backend.js";
+import { bindingChecks, explorerBackend, plotView } from "./backend.js";
 import { createRedraw } from "./redraw.js";
+import { sceneOf } from "./scene.js";
 import { decodeState, SWITCH_DEFAULTS } from "./state.js";
 import { SLIDERS } from "./slider.js";
 import { createWords } from "./words.js";
@@ -82,6 +83,10 @@ function start(wasm) {
       vary: null,
       sim: null,
       mix: null,
+      // what the panels put on the main plot: the measured stations, the random record, the band
+      stations: [],
+      record: null,
+      band: null,
     },
     initial: {
       params: restored.params,
@@ -126,18 +131,20 @@ function start(wasm) {
       console.warn(`groundvib: the page paints the plot (${messageOf(e)})`);
     }
   }
-  const own = new wasm.Explorer(canvas);
-  const explorer = plotter ? mirrored(own, plotter, () => [canvas.width, canvas.height]) : own;
-  window.groundvibExplorer = explorer; // a handle for the console and the end-to-end tests
   const overlay = document.getElementById("psd-overlay");
-  const plot = setupPlot({ model, canvas, overlay, explorer, limits, onResize: () => redraw.request() });
-  const backend = explorerBackend(explorer, {
+  let plot = null;
+  const backend = explorerBackend({
     wasm,
+    canvas,
     plotter,
     size: () => (plot.size(), [canvas.width, canvas.height]),
     // the plot worker's canvas covers the page's while it paints; it is hidden if it stops
     onPainter: (who) => (paint.hidden = who !== "worker"),
   });
+  // The main plot as last drawn (its layout): the crosshair, the exports and the panels read it.
+  const explorer = plotView(wasm, backend);
+  window.groundvibExplorer = explorer; // a handle for the console and the end-to-end tests
+  plot = setupPlot({ model, canvas, overlay, explorer, limits, onResize: () => redraw.request() });
   // The engine's default axis; half of its frequencies while a slider is dragged.
   const points = limits.axis.points;
   const redraw = createRedraw({
@@ -286,13 +293,7 @@ function start(wasm) {
     pool: () => ({ size: pool ? pool.size : 0, ready: Boolean(backend.pool()), timing: pool ? pool.timing() : null }),
     /** The curve of `state` (default: the last drawn) computed on this thread, as the pool would. */
     computeHere(state = model.shown.state) {
-      const plan = explorer.plan(state.params, {
-        quantity: state.quantity,
-        spectrum: state.spectrum,
-        db: state.db,
-        points: limits.axis.points,
-        railway: state.mode === "rail" ? { ...state.railway } : null,
-      });
+      const plan = wasm.plan(sceneOf(state, { points: limits.axis.points, dpr: 1 }));
       const main = plan.find((it) => it.part === "main");
       return wasm.compute_curve(main.params, main.options, 0, main.options.points);
     },

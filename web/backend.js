@@ -6,54 +6,61 @@
 //                                               Error, `key` naming the bad entry)
 //   backend.draw(result, { dpr }) -> summary    puts a computed result on the main plot
 //   backend.layers(result, summary)            then the layers (the open teaching panels)
-// compute() asks the explorer what the drawing needs (Explorer.plan: the curve, the pins not
-// computed yet, the measured stations' and the receivers' lines; the state is validated
-// there, on the page's thread, so a bad value is refused at once) and has it computed by the
-// pool of workers (web/pool.js), or on the page's thread until the pool has started (the
-// first curve) or where there are no workers. draw() hands the merged curves to
-// Explorer.show, which draws the main plot without computing, then calls the layers (the
-// open teaching panels, which draw in their own worker).
+//
+// compute() makes the state's scene (web/scene.js), asks the binding what it needs computed
+// (plan(scene): the curve or the mix's streams, the stations', receivers' and pins' lines;
+// the scene is validated there, on the page's thread, so a bad value is refused at once),
+// takes the curves it computed for an earlier scene with the same key from its cache, and
+// has the rest computed by the pool of workers (web/pool.js), or on the page's thread until
+// the pool has started (the first curve) or where there are no workers.
 //
 // With the plot worker (web/plotter.js) started and the pool ready, the pool's blocks go to
-// the plot worker, which merges and paints them on its canvas above the page's: the result
-// carries `drawnAt` (when it was on the plot, on the page's clock) and Explorer.show on the
-// page only lays the plot out (the crosshair, the legend and the panels read it). A result
-// the page drew itself is also sent to the plot worker, so that both explorers see the same
-// drawings in the same order.
+// the plot worker, which merges them with the cached curves and draws the scene on its
+// canvas above the page's: the result carries the layout it drew (frame, legend, summary,
+// curves) and `drawnAt` (when it was on the plot, on the page's clock). Otherwise the page
+// draws the scene on its own canvas (draw(canvas, scene, results)), and sends it to the
+// plot worker too, which takes the plot over once it has drawn. Either way the page keeps
+// the last {scene, results, layout} (last()): the crosshair, the exports and the readouts
+// read its layout, and nothing lays the plot out again.
 import { poolSize } from "./pool.js";
 import { bindingStreams } from "./mix-link.js";
+import { sceneOf } from "./scene.js";
+
+/** A computed curve without its `part` and `id` (as the cache keeps it). */
+const curveOf = ({ psd, evaluations, converged }) => ({ psd, evaluations, converged });
+/** A copy of a cached curve (sent to the plot worker, which transfers it back). */
+const copyOf = ({ psd, evaluations, converged }) => ({ psd: psd.slice(), evaluations: evaluations.slice(), converged });
 
 /**
- * The backend of the wasm `explorer` (bound to the main plot's canvas). `wasm`: the core
- * bindings (for compute_curve on the page's thread); `pool`: a started pool or null;
- * `plotter`: the plot worker (web/plotter.js) that paints the main plot on a canvas above the
- * page's once it has drawn a curve, or null (the page paints it); `size()`: the plot's [width,
+ * The backend of the main plot. `wasm`: the core bindings (plan, draw, compute_curve);
+ * `canvas`: the page's canvas of the main plot; `pool`: a started pool or null; `plotter`:
+ * the plot worker (web/plotter.js) that paints the main plot on a canvas above the page's
+ * once it has drawn a scene, or null (the page paints it); `size()`: the plot's [width,
  * height] in device pixels after sizing it (sent to the plot worker); `onPainter(who)`: the
- * plot is painted by "worker" or, again (the plot worker stopped), by "page" from now on. Pins and
- * receivers are handed over when the state's lists change. Returns {compute, draw, layers,
- * addLayer(fn), setPool(pool), pool()}: `addLayer(fn)` adds `fn({state, options, summary, plot})`,
- * called by layers() after each drawing (`plot`: the drawing as a worker is handed it).
+ * plot is painted by "worker" or, again (the plot worker stopped), by "page" from now on.
+ * Returns {compute, draw, layers, last(), addLayer(fn), setPool(pool), workerPaints(),
+ * pool(), poolSize}: `addLayer(fn)` adds `fn({state, options, summary, plot})`, called by
+ * layers() after each drawing (`plot`: the drawing as a worker is handed it).
  */
-export function explorerBackend(explorer, { wasm, pool = null, plotter = null, size = null, onPainter = () => {} } = {}) {
-  let pins = [];
-  let receivers = [];
-  let mix = null;
+export function explorerBackend({ wasm, canvas, pool = null, plotter = null, size = () => null, onPainter = () => {} }) {
   let workers = pool;
   let poolReady = false;
   const layers = [];
   let lastLayer = null; // the arguments of the layers' last call
   let takenOver = false;
-  /** The plot worker has drawn: its canvas covers the page's, which is only laid out now. */
+  /** The curves of the last drawing by their plan key: what a new plan need not compute. */
+  let cache = new Map();
+  /** The last drawing: {scene, results, layout}. */
+  let last = null;
+  /** The plot worker has drawn: its canvas covers the page's, which is not painted now. */
   function takeOver() {
     if (takenOver || !plotter.isReady()) return;
     takenOver = true;
-    explorer.stop_painting();
     onPainter("worker");
   }
   /** The plot worker has stopped: the page paints the plot again, its canvas uncovered. */
   function giveBack() {
     takenOver = false;
-    explorer.start_painting();
     onPainter("page");
   }
   // The integrand evaluations per frequency of the last main curve: each frequency's cost,
@@ -67,23 +74,6 @@ export function explorerBackend(explorer, { wasm, pool = null, plotter = null, s
   }
   watchPool(pool);
 
-  /** Give the explorer the state's pins (only the new ones when the list grew). */
-  function handOverPins(next) {
-    if (next === pins) return;
-    const grew = next.length > pins.length && pins.every((p, i) => next[i] === p);
-    if (!grew) explorer.clear_pins();
-    try {
-      for (const pin of grew ? next.slice(pins.length) : next) {
-        explorer.pin_params(pin.params, pin.railway ? { railway: pin.railway } : undefined);
-      }
-    } catch (e) {
-      explorer.clear_pins(); // start again from no pins on the next request
-      pins = [];
-      throw e;
-    }
-    pins = next;
-  }
-
   /** The estimated cost of frequency i of a plan item: the last curve's count there. */
   function cost(item, i) {
     if (!lastEvals || lastEvals.length < 2) return 1;
@@ -92,70 +82,72 @@ export function explorerBackend(explorer, { wasm, pool = null, plotter = null, s
     return Math.max(1, lastEvals[j]);
   }
 
-  /** Every item of the plan on the page's thread. */
-  function inline(plan) {
-    return plan.map((it) => wasm.compute_curve(it.params, it.options, 0, it.options.points));
+  /** Every item of `items` on the page's thread. */
+  function inline(items) {
+    return items.map((it) => wasm.compute_curve(it.params, it.options, 0, it.options.points));
   }
 
-  function optionsOf(state, points, dpr) {
-    return {
-      quantity: state.quantity,
-      spectrum: state.spectrum,
-      db: state.db,
-      dpr,
-      points,
-      railway: state.mode === "rail" ? { ...state.railway } : null,
-    };
+  /** Keep the curves of a drawing's plan (and only those) for the next plans. */
+  function remember(plan, results) {
+    const next = new Map();
+    for (const it of plan) {
+      const r = results.find((x) => x.part === it.part && x.id === it.id);
+      if (r) next.set(it.key, curveOf(r));
+    }
+    cache = next;
   }
 
   return {
     async compute({ state, points, dpr }) {
-      handOverPins(state.pins);
-      if (state.receivers !== receivers) {
-        explorer.set_receivers(new Float64Array(state.receivers));
-        receivers = state.receivers;
-      }
-      if (state.mix !== mix) {
-        explorer.set_mix(bindingStreams(state.mix));
-        mix = state.mix;
-      }
-      const options = optionsOf(state, points, dpr);
-      const plan = explorer.plan(state.params, options); // validates: throws a keyed Error
+      const scene = sceneOf(state, { points, dpr });
+      const plan = wasm.plan(scene); // validates: throws a keyed Error
+      const todo = plan.filter((it) => !cache.has(it.key));
+      const cached = plan.filter((it) => cache.has(it.key)).map((it) => ({ part: it.part, id: it.id, ...cache.get(it.key) }));
       const onPool = Boolean(workers && poolReady);
-      if (onPool && plotter && plotter.isReady()) {
+      if (plotter && plotter.isReady() && (onPool || todo.length === 0)) {
         // The pool's blocks go to the plot worker, which paints them: the page's thread is
         // not on the way from the input to the pixels.
         try {
-          const drawn = await workers.run(plan, cost, { params: state.params, options, size: size() });
+          const sent = cached.map((c) => ({ part: c.part, id: c.id, ...copyOf(c) }));
+          const drawn = todo.length
+            ? await workers.run(todo, cost, { scene, size: size(), cached: sent })
+            : await plotter.show({ scene, results: sent, size: size() });
           takeOver();
           // when the plot worker had drawn it, on the page's clock
-          return { state, options, results: drawn.results, onPool, drawnAt: drawn.end - performance.timeOrigin };
+          const results = drawn.results || cached;
+          return { state, scene, plan, results, layout: drawn.layout, onPool, drawnAt: drawn.end - performance.timeOrigin };
         } catch (e) {
           if (plotter.isReady()) throw e; // a computing error; else the plot worker stopped
         }
       }
       if (takenOver && !plotter.isReady()) giveBack();
-      const computed = onPool ? await workers.run(plan, cost) : inline(plan);
-      const results = plan.map((it, i) => ({ part: it.part, id: it.id, ...computed[i] }));
-      return { state, options, results, onPool };
+      const computed = onPool && todo.length ? await workers.run(todo, cost) : inline(todo);
+      const results = [...todo.map((it, i) => ({ part: it.part, id: it.id, ...curveOf(computed[i]) })), ...cached];
+      return { state, scene, plan, results, onPool };
     },
     draw(result, { dpr } = {}) {
-      // drawn by the plot worker: laid out here at its ratio, to match it pixel for pixel
-      const same = dpr === undefined || result.drawnAt !== undefined;
-      const options = same ? result.options : { ...result.options, dpr };
-      const summary = explorer.show(result.state.params, options, result.results);
-      if (plotter && result.drawnAt === undefined) {
-        // drawn here: the plot worker draws it too (its canvas covers this one once it has)
-        plotter.show({ params: result.state.params, options, results: result.results, size: size() }).then(takeOver, () => {});
+      let { layout, scene } = result;
+      if (!layout) {
+        // drawn here, at the ratio the canvas was sized for
+        if (dpr !== undefined) scene = { ...scene, options: { ...scene.options, dpr } };
+        layout = wasm.draw(canvas, scene, result.results);
+        if (plotter) {
+          // the plot worker draws it too (its canvas covers this one once it has)
+          const results = result.results.map((r) => ({ part: r.part, id: r.id, ...copyOf(r) }));
+          plotter.show({ scene, results, size: size() }).then(takeOver, () => {});
+        }
       }
+      remember(result.plan, result.results);
+      last = { scene, results: result.results, layout };
       const main = result.results.find((r) => r.part === "main");
       if (main && main.evaluations.length > 1) lastEvals = main.evaluations;
-      result.drawnOptions = options;
-      return summary;
+      result.layout = layout;
+      result.drawnScene = scene;
+      return layout.summary;
     },
     layers(result, summary) {
       const { state } = result;
-      const options = result.drawnOptions || result.options;
+      const options = result.drawnScene.options;
       let plot = null;
       lastLayer = {
         state,
@@ -163,12 +155,11 @@ export function explorerBackend(explorer, { wasm, pool = null, plotter = null, s
         summary,
         /**
          * The drawing for a worker module that draws or assesses it: {params, options,
-         * frequency_hz, psd}, the explorer's curve read once per drawing however many layers
-         * ask (read it while the layer runs: the explorer moves on with the next drawing).
+         * frequency_hz, psd}, read once per drawing however many layers ask.
          */
         get plot() {
           if (!plot) {
-            const c = explorer.curve();
+            const c = result.layout.curve;
             plot = { params: state.params, options, frequency_hz: new Float64Array(c.frequency_hz), psd: new Float64Array(c.psd) };
           }
           return plot;
@@ -176,6 +167,8 @@ export function explorerBackend(explorer, { wasm, pool = null, plotter = null, s
       };
       for (const layer of layers) layer(lastLayer);
     },
+    /** The last drawing: {scene, results, layout} (null before the first). */
+    last: () => last,
     /** Add a layer; it is called at once with the drawing already on the plot, if any. */
     addLayer(fn) {
       layers.push(fn);
@@ -191,19 +184,56 @@ export function explorerBackend(explorer, { wasm, pool = null, plotter = null, s
 }
 
 /**
+ * The main plot as last drawn, read from its layout (no drawing is laid out again): the
+ * handle the crosshair, the exports, the panels, the console and the end-to-end tests use
+ * (window.groundvibExplorer). `backend`: the backend above; `wasm`: the core bindings.
+ */
+export function plotView(wasm, backend) {
+  const layout = () => (backend.last() ? backend.last().layout : null);
+  const read = (fn, none) => {
+    const l = layout();
+    return l ? fn(l) : none;
+  };
+  return {
+    /** The last drawing's layout ({summary, frame, curve, overlay, band, params, pins}) or null. */
+    layout,
+    /** The main curve as drawn ({frequency_hz, psd, unit, ...}) or null. */
+    curve: () => read((l) => l.curve, null),
+    /** The curve under device pixel column `x`: {frequency_hz, psd, db, shown, x, y} or null. */
+    probe: (x) => read((l) => wasm.probe({ frame: l.frame, curve: l.curve }, x), null),
+    /** The band under device pixel column `x`: {frequency_hz, y_p10, y_p50, y_p90, stale} or null. */
+    band_at: (x) => read((l) => wasm.band_at({ frame: l.frame, curve: l.curve, band: l.band }, x), null),
+    /** The extra lines as drawn: [{label, color, style, role, distance_m, frequency_hz, psd}]. */
+    overlay_curves: () => read((l) => l.overlay, []),
+    /** The plot's legend ([] with the curve alone). */
+    legend: () => read((l) => l.summary.legend, []),
+    /** The drawn parameters (complete) or null. */
+    params: () => read((l) => l.params, null),
+    /** The drawn pins' parameters, in pin order. */
+    pinned_params: () => read((l) => l.pins.map((p) => p.params), []),
+    /** The drawn pins' railways, in pin order (null for a road pin). */
+    pinned_railways: () => read((l) => l.pins.map((p) => p.railway), []),
+    /** How many pins are drawn. */
+    pin_count: () => read((l) => l.pins.length, 0),
+    /** Draw the last drawing again on `canvas` (sized by the caller) at pixel ratio `dpr`. */
+    draw_on(canvas, dpr) {
+      const d = backend.last();
+      if (!d) throw new Error("no curve to draw yet");
+      return wasm.draw(canvas, { ...d.scene, options: { ...d.scene.options, dpr } }, d.results);
+    },
+  };
+}
+
+/**
  * The binding's checks of a model patch (the model's `validate`): the pins (each one's
- * parameters and railway, and how many) and the receivers' distances, checked by a spare
- * Explorer that draws nothing, and a vehicle mix (validate_mix) at the parameters. The parameters and the railway's fields are checked when they
- * are computed (the scheduler rolls a refused value back).
+ * parameters and railway, and how many) and the receivers' distances, and a vehicle mix
+ * (validate_mix) at the parameters. The parameters and the railway's fields are checked
+ * when they are computed (the scheduler rolls a refused value back).
  */
 export function bindingChecks(wasm) {
-  const spare = new wasm.Explorer(document.createElement("canvas"));
   return (patch, state) => {
     if (patch.mix) wasm.validate_mix({ ...state.params, ...patch.params }, bindingStreams(patch.mix));
-    if (patch.pins) {
-      spare.clear_pins();
-      for (const pin of patch.pins) spare.pin_params(pin.params, pin.railway ? { railway: pin.railway } : undefined);
-    }
-    if (patch.receivers) spare.set_receivers(new Float64Array(patch.receivers));
+    if (patch.pins) wasm.validate_pins(patch.pins.map((p) => ({ params: p.params, railway: p.railway || null })));
+    if (patch.receivers) wasm.validate_receivers(new Float64Array(patch.receivers));
   };
 }

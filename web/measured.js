@@ -216,7 +216,7 @@ export function setupMeasured(wasm, page) {
     info = null;
     analysis = null;
     fitted = null;
-    page.explorer.clear_measured();
+    page.model.set({ stations: [] });
     redraw();
     body.hidden = true;
     plotsWidth = 0;
@@ -608,8 +608,8 @@ export function setupMeasured(wasm, page) {
   async function updateOverlay() {
     if (session && overlayBox.checked) {
       const stations = await call("overlay_stations").catch(() => []);
-      page.explorer.set_measured(stations);
-    } else page.explorer.clear_measured();
+      page.model.set({ stations });
+    } else page.model.set({ stations: [] });
     redraw();
   }
 

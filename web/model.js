@@ -1,7 +1,8 @@
 // groundvib explorer: the page model. One object holds what the page asks the engine for
 // (the parameters, the display options, the mode and the railway's fields, the pins, the
-// picked frequency, the extra receivers) and what was drawn last; the views, the redraw
-// scheduler and the link writer subscribe to it instead of calling each other.
+// picked frequency, the extra receivers, the mix, and what the panels put on the main plot)
+// and what was drawn last; each redraw makes one scene of it (web/scene.js). The views, the
+// redraw scheduler and the link writer subscribe to it instead of calling each other.
 //
 //   const model = createModel({ defaults, initial, validate });
 //   model.get();                               // the state (replaced, never mutated: keep it as a snapshot)
@@ -22,8 +23,11 @@ export const RESET = "reset";
 
 /** The fields that merge (a patch names some of their entries); the others are replaced. */
 const OBJECTS = ["params", "railway"];
-/** Fields not restored by reset(): they are not part of the shared state either. */
-const KEPT_ON_RESET = ["receivers"];
+/**
+ * Fields not restored by reset(): they are not part of the shared state either (the
+ * receivers, and what the panels put on the plot: measured stations, a record, a band).
+ */
+const KEPT_ON_RESET = ["receivers", "stations", "record", "band"];
 
 /** The parameters as last drawn (the model's own before the first drawing), as a copy. */
 export function drawnParams(model) {

@@ -1,27 +1,26 @@
 // groundvib explorer: the plot worker. The page hands it the main plot's canvas
-// (transferControlToOffscreen) and it draws the curves there with an Explorer of the core
-// module, so that a computed curve reaches the screen without waiting for the page's thread
-// to finish the frame of the input that asked for it (issue 13: that wait was most of a
-// redraw). The page keeps an explorer of its own that draws the same curves on a canvas off
-// the page (the crosshair, the legend, the PNG export and the panels read it) and repeats
-// here every call that changes what is drawn (web/plotter.js), in the same order.
+// (transferControlToOffscreen) and it draws the scenes there (web/scene.js, with the core
+// module's stateless draw), so that a computed curve reaches the screen without waiting for
+// the page's thread to finish the frame of the input that asked for it (issue 13: that wait
+// was most of a redraw). It keeps nothing of the page's state: each drawing brings its whole
+// scene, and the answer carries the layout drawn (frame, legend, summary, curves), which the
+// page's crosshair, exports and readouts read.
 //
 // The compute workers (web/compute-worker.js) send their blocks of a job here directly, one
-// MessagePort each; `draw` merges them in grid order (web/merge.js) and draws.
+// MessagePort each; `draw` merges them in grid order (web/merge.js), adds the curves the page
+// had computed already (`cached`) and draws.
 //
 // Calls: init({module, canvas}); connect({ports}) (one per compute worker, in the pool's
-// order); call({method, args, size}) (an Explorer method that changes the drawing; nothing is
-// returned); draw({job, params, options, plan, runs, size}) -> {results, start, end} (the
-// merged curves, their buffers transferred; when the drawing started and ended, on the
-// shared clock); show({params, options, results, size}) -> {start, end} (curves computed
-// elsewhere); pixels() -> {width, height, data} (what the canvas shows, for the tests).
+// order); draw({job, scene, plan, runs, cached, size}) -> {results, layout, start, end} (every
+// curve drawn, their buffers transferred; when the drawing started and ended, on the shared
+// clock); show({scene, results, size}) -> {layout, start, end} (curves computed elsewhere);
+// pixels() -> {width, height, data} (what the canvas shows, for the tests).
 // A message {cancel: job}, outside the calls, gives up a job whose blocks will not come (a
 // compute worker that failed): its `draw` rejects and the calls behind it go on.
-import init, { Explorer } from "./groundvib-wasm.js";
+import init, { draw } from "./groundvib-wasm.js";
 import { serve, withTransfer } from "./worker-serve.js";
 import { emptyResults, mergeInto } from "./merge.js";
 
-let explorer = null;
 let canvas = null;
 /** Blocks arrived per job: job -> {parts: Map(worker index -> reply), wake}. */
 const arrived = new Map();
@@ -84,7 +83,6 @@ serve(Promise.resolve(), {
   async init({ module, canvas: c }) {
     await init({ module_or_path: module });
     canvas = c;
-    explorer = Explorer.offscreen(c);
     return true;
   },
   connect({ ports }) {
@@ -93,27 +91,23 @@ serve(Promise.resolve(), {
     });
     return true;
   },
-  call({ method, args, size }) {
-    resize(size);
-    explorer[method](...args);
-    return null;
-  },
-  async draw({ job, params, options, plan, runs, size }) {
+  async draw({ job, scene, plan, runs, cached, size }) {
     const from = runs.map((pieces, k) => (pieces.length ? k : -1)).filter((k) => k >= 0);
     const replies = await blocksOf(job, from);
-    const results = emptyResults(plan);
-    from.forEach((k, j) => mergeInto(results, runs[k], replies[j].blocks));
+    const computed = emptyResults(plan);
+    from.forEach((k, j) => mergeInto(computed, runs[k], replies[j].blocks));
+    const results = [...computed, ...cached];
     const start = now();
     resize(size);
-    explorer.show(params, options, results);
+    const layout = draw(canvas, scene, results);
     const end = now();
-    return withTransfer({ results, start, end }, results.flatMap((r) => [r.psd.buffer, r.evaluations.buffer]));
+    return withTransfer({ results, layout, start, end }, results.flatMap((r) => [r.psd.buffer, r.evaluations.buffer]));
   },
-  show({ params, options, results, size }) {
+  show({ scene, results, size }) {
     const start = now();
     resize(size);
-    explorer.show(params, options, results);
-    return { start, end: now() };
+    const layout = draw(canvas, scene, results);
+    return { layout, start, end: now() };
   },
   pixels() {
     const d = canvas.getContext("2d").getImageData(0, 0, canvas.width, canvas.height);

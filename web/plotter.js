@@ -1,31 +1,12 @@
 // groundvib explorer: the page's side of the plot worker (web/plot-worker.js), which paints
 // the main plot on a canvas above the page's own (#psd-paint, handed over with
 // transferControlToOffscreen), so that a computed curve reaches the screen without waiting
-// for the page's thread (issue 13); and the page's explorer "mirrored": every call that
-// changes what is drawn is made on the page's explorer and then repeated to the plot worker,
-// in the same order.
+// for the page's thread (issue 13). The worker keeps no state of the page's: each drawing
+// sends it the whole scene (web/scene.js) and it answers with the layout it drew.
 //
 // The page paints the first plots itself (the worker starts after the first plot, so as not
-// to slow it down). Every drawing the page makes is also sent to the worker (show); once the
-// worker has drawn one, its canvas covers the page's, and the page's explorer only lays the
-// plot out (Explorer.stop_painting): the crosshair, the legend, the exports and the panels
-// read it.
-
-/** The explorer's calls that change what is drawn (repeated to the plot worker). */
-const REPEATED = new Set([
-  "set_band",
-  "set_band_stale",
-  "set_measured",
-  "clear_measured",
-  "redraw",
-  "set_mix",
-  "pin",
-  "pin_params",
-  "clear_pins",
-  "set_record",
-  "set_record_overlay",
-  "set_receivers",
-]);
+// to slow it down), and sends each drawing it made to the worker too (show); once the worker
+// has drawn one, its canvas covers the page's and the page paints no more.
 
 /**
  * Whether this browser can paint `canvas` in a worker (transferControlToOffscreen and module
@@ -40,9 +21,8 @@ export function plotWorkerPossible(canvas) {
  * Hand `canvas` to a plot worker, started with `startWorker` (web/worker-rpc.js) once `when`
  * resolves, on the compiled core module (`module`: a promise of it). Every call waits until
  * the worker has started and is sent in the order it was made. Returns {ready (a promise),
- * isReady(), stop(), connect(ports), draw(args), cancel(job), show(args), call(method, args,
- * size), pixels(), idle()}: the worker's calls (see web/plot-worker.js), each a promise but
- * `call` (a failure is logged: the page's explorer took the call already).
+ * isReady(), stop(), connect(ports), draw(args), cancel(job), show(args), pixels(), idle()}:
+ * the worker's calls (see web/plot-worker.js), each a promise.
  */
 export function startPlotter(canvas, { module, when = Promise.resolve(), startWorker }) {
   let client = null;
@@ -67,33 +47,8 @@ export function startPlotter(canvas, { module, when = Promise.resolve(), startWo
     draw: (args) => then((w) => w.call("draw", args)),
     cancel: (job) => then((w) => w.post({ cancel: job })),
     show: (args) => then((w) => w.call("show", args)),
-    call(method, args, size) {
-      then((w) => w.call("call", { method, args, size })).catch((e) => {
-        if (!client || !client.stopped()) console.warn(`groundvib: the plot worker's ${method}: ${e.message}`);
-      });
-    },
     pixels: () => then((w) => w.call("pixels")),
     /** Resolves when every call made so far is answered (at once if the worker failed). */
     idle: () => then((w) => w.idle()).catch(() => {}),
   };
-}
-
-/**
- * The page's `explorer` with every call of REPEATED also made by `plotter` (after the page's
- * own call succeeded: a refused value is refused once, on the page). `size()`: the plot's
- * [width, height] in device pixels, sent with each call (a redraw after a resize).
- */
-export function mirrored(explorer, plotter, size) {
-  return new Proxy(explorer, {
-    get(target, prop) {
-      const v = target[prop];
-      if (typeof v !== "function") return v;
-      if (!REPEATED.has(prop)) return v.bind(target);
-      return (...args) => {
-        const out = v.apply(target, args);
-        plotter.call(prop, args, size());
-        return out;
-      };
-    },
-  });
 }

@@ -59,8 +59,10 @@ export function split(plan, n, cost) {
  * run with `{draw}` sends its blocks there: the plot worker merges and draws them without the
  * page's thread in between, and the job's promise resolves with what it drew. Returns
  * {size, ready (a promise), run(plan, cost, draw?) -> Promise<[{part, id, psd, evaluations,
- * converged}] per plan item> (with `draw` = {params, options, size}: {results, start, end},
- * `start`/`end` the drawing's, on the shared clock), timing(), terminate()}.
+ * converged}] per plan item> (with `draw` = {scene, size, cached}: the plot worker draws the
+ * scene from the blocks and the `cached` curves of other items, and the promise is of {results
+ * (every curve drawn), layout, start, end}, `start`/`end` the drawing's, on the shared clock),
+ * timing(), terminate()}.
  */
 export function createPool(module, size, { plotter = null } = {}) {
   const url = new URL("./compute-worker.js", import.meta.url);
@@ -80,7 +82,7 @@ export function createPool(module, size, { plotter = null } = {}) {
     const runs = split(plan, workers.length, cost);
     const job = ++jobs;
     // the plot worker first: it waits for the blocks this job sends it
-    const drawn = draw ? plotter.draw({ job, params: draw.params, options: draw.options, plan, runs, size: draw.size }) : null;
+    const drawn = draw ? plotter.draw({ job, scene: draw.scene, plan, runs, cached: draw.cached || [], size: draw.size }) : null;
     if (drawn) drawn.catch(() => {}); // awaited below, unless a worker failed first
     let replies;
     try {

@@ -4,9 +4,10 @@
 // follow "shown". A refused value (the binding's Error names it by `key`) goes back
 // to its last drawn value, and the refusal is told to the views.
 import { ROLLBACK } from "./model.js";
+import { SCENE_FIELDS } from "./scene.js";
 
-/** The model's fields that the curve depends on (the picked frequency is the panels' business). */
-const COMPUTED = ["params", "quantity", "spectrum", "db", "mode", "railway", "pins", "receivers", "mix"];
+/** The model's fields that the main plot shows (the picked frequency is the panels' business). */
+const COMPUTED = SCENE_FIELDS;
 
 /**
  * The patch that takes back what a refused state changed, and where to show the message.
@@ -67,6 +68,9 @@ export function createRedraw({ model, backend, prepare, ratio = prepare, points,
   let scheduled = false;
   let firstChange = null; // time of the first change not yet dispatched
   let latest = 0;
+  // The scene's fields written since the last computation started: a drawing that only
+  // puts the uncertainty band on (or marks it stale) does not ask the layers again.
+  let written = new Set();
   const refusals = new Set();
   const counts = { requests: 0, computed: 0, drawn: 0 };
   let waiters = [];
@@ -94,6 +98,8 @@ export function createRedraw({ model, backend, prepare, ratio = prepare, points,
     firstChange = null;
     const state = model.get();
     const dpr = ratio();
+    const bandOnly = written.size > 0 && [...written].every((f) => f === "band");
+    written = new Set();
     let job;
     try {
       job = backend.compute({ state, points: points(), dpr });
@@ -102,7 +108,7 @@ export function createRedraw({ model, backend, prepare, ratio = prepare, points,
     }
     job
       .then(
-        (result) => drawn(result, state, mark),
+        (result) => drawn(result, state, mark, bandOnly),
         (error) => refused(error, state),
       )
       .finally(() => {
@@ -113,7 +119,7 @@ export function createRedraw({ model, backend, prepare, ratio = prepare, points,
       });
   }
 
-  function drawn(result, state, mark) {
+  function drawn(result, state, mark, bandOnly) {
     let summary;
     try {
       summary = backend.draw(result, { dpr: prepare() });
@@ -128,7 +134,7 @@ export function createRedraw({ model, backend, prepare, ratio = prepare, points,
     const ms = performance.measure("redraw", { start: mark, end }).duration;
     let drawError = null;
     try {
-      backend.layers(result, summary);
+      if (!bandOnly) backend.layers(result, summary);
     } catch (e) {
       drawError = e;
     }
@@ -149,7 +155,10 @@ export function createRedraw({ model, backend, prepare, ratio = prepare, points,
   }
 
   model.onChange(({ changed }) => {
-    if (COMPUTED.some((f) => changed.has(f))) request();
+    const fields = COMPUTED.filter((f) => changed.has(f));
+    if (fields.length === 0) return;
+    for (const f of fields) written.add(f);
+    request();
   });
 
   return {

@@ -321,6 +321,7 @@ export function setupTeach(wasm, ctx) {
   const peaksCanvas = $("synth-peaks");
   const peaksTable = $("synth-peaks-table");
   let lastSynth = null;
+  let record = null; // the last record's Welch PSD, for the main plot (model field `record`)
   // The record's inputs: number boxes whose committed values Generate uses.
   const synth = {};
   for (const [name, id, value, rule, unit] of [
@@ -375,8 +376,9 @@ export function setupTeach(wasm, ctx) {
     show(synthError, null);
     const info = r.info;
     lastSynth = info;
-    explorer.set_record(r.welch.frequency_hz, r.welch.psd, r.welch.quantity, r.welch.seed);
-    explorer.set_record_overlay(synthOverlay.checked);
+    const w = r.welch;
+    record = { frequency_hz: w.frequency_hz, psd: w.psd, quantity: w.quantity, seed: w.seed };
+    model.set({ record: { ...record, show: synthOverlay.checked } });
     synthCanvas.setAttribute("aria-label", info.aria);
     const unit = prettyUnit(info.unit);
     synthStatus.textContent =
@@ -431,7 +433,7 @@ export function setupTeach(wasm, ctx) {
     peaksCanvas.setAttribute("aria-label", p.info.aria);
   }
   synthOverlay.addEventListener("change", () => {
-    explorer.set_record_overlay(synthOverlay.checked);
+    if (record) model.set({ record: { ...record, show: synthOverlay.checked } });
     redraw();
   });
   csvButton.addEventListener("click", async () => {

@@ -84,7 +84,7 @@ function drawn(model) {
  * the main redraw; vary() the ranges in use.
  */
 export function setupUncertain(wasm, ctx) {
-  const { model, words, specs, explorer } = ctx;
+  const { model, words, specs } = ctx;
   const $ = (id) => document.getElementById(id);
   const panel = $("uncertain");
   const specOf = new Map(specs.map((s) => [s.key, s]));
@@ -168,18 +168,15 @@ export function setupUncertain(wasm, ctx) {
     if (plotStatus.textContent !== text) plotStatus.textContent = text;
     plotStatus.dataset.state = state;
   }
-  /** The main plot's legend changed (the band came, went or went stale): the views follow. */
-  function relegend(legend) {
-    const shown = model.shown;
-    if (shown && shown.summary) model.show({ ...shown, summary: { ...shown.summary, legend } });
-  }
-  /** Put `band` (or null) on the main plot. */
+  /** Put `band` (or null) on the main plot: the model's field, drawn with the next scene. */
   function plotBand(band) {
-    try {
-      relegend(explorer.set_band(band));
-    } catch (e) {
-      say(`The band was not drawn: ${words.plain(e)}`, "error");
-    }
+    model.set({ band: band ? { ...band, stale: false } : null });
+  }
+  /** Mark the band on the plot as belonging to an earlier state (or as current again). */
+  function markStale(stale) {
+    const b = model.get().band;
+    if (b && b.stale !== stale) model.set({ band: { ...b, stale } });
+    return Boolean(b);
   }
   /** The criteria ticked in the bands panel: their margins get percentiles too. */
   const criteriaIds = () => [...document.querySelectorAll("#criteria-list input[type=checkbox]:checked")].map((b) => b.value);
@@ -228,12 +225,8 @@ export function setupUncertain(wasm, ctx) {
       bandWorker.stop();
       computing = false;
     }
-    if (lastBand && explorer.set_band_stale(true)) {
+    if (lastBand && markStale(true)) {
       say("computing band… (the faded band belongs to the previous state)", "stale");
-      if (!changed.has("params") && !changed.has("mix")) {
-        explorer.redraw();
-        relegend(explorer.legend());
-      }
     }
   });
 
@@ -451,9 +444,7 @@ export function setupUncertain(wasm, ctx) {
     const key = keyOf(d);
     if (key === bandKey && lastBand) {
       // the state came back to the band's (or only the pins or the scale changed)
-      explorer.set_band_stale(false);
-      explorer.redraw();
-      relegend(explorer.legend());
+      markStale(false);
       say(`Band of ${lastBand.samples} samples shaded behind the curve.`, "done");
       return;
     }

@@ -3,7 +3,7 @@
 
 use groundvib_engine::Curve;
 use plotters::prelude::*;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::canvas::Surface;
 use crate::options::Options;
@@ -34,8 +34,9 @@ pub fn hex(c: RGBColor) -> String {
     format!("#{:02x}{:02x}{:02x}", c.0, c.1, c.2)
 }
 
-/// Where the last plot was drawn, for the crosshair.
-#[derive(Debug, Clone, Copy)]
+/// Where a plot was drawn, for the crosshair: the plot area's pixel columns and rows and
+/// what its axes span (part of the layout a drawing returns to the page).
+#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
 pub struct Frame {
     x_px: (f64, f64),
     y_px: (f64, f64),

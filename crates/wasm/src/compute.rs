@@ -2,7 +2,7 @@
 //! request is a parameter object and the curve's options (quantity, convention, frequency
 //! axis, the railway, and optionally another receiver distance); a worker computes a
 //! contiguous block `from..to` of the request's frequency grid, the page merges the blocks and
-//! hands them to [`Explorer::show`](crate::Explorer::show), which draws without computing.
+//! hands them to [`draw`](crate::draw), which draws without computing.
 //!
 //! A block equals the same block of the whole curve exactly (bit for bit): a road curve's
 //! values are computed frequency by frequency, and a railway curve's value of a grid cell
@@ -69,7 +69,7 @@ impl Request {
     /// display-only `db` and `dpr` are accepted and not used).
     ///
     /// # Errors
-    /// A JS `Error` naming the bad key, as `Explorer.update` does.
+    /// A JS `Error` naming the bad key, as [`plan`](crate::plan) does.
     pub(crate) fn from_js(params: &JsValue, options: &JsValue) -> Result<Self, JsValue> {
         let p = params_from_js(params)?;
         let mut a_m = None;
@@ -208,14 +208,14 @@ fn block_to_js(c: &Curve, from: usize, to: usize) -> JsValue {
 
 /// Compute frequencies `from..to` (0-based, `to` excluded) of the curve of `params` with
 /// `options` (`{quantity, spectrum, fmin, fmax, points, railway, a_m}`: the display options
-/// of `Explorer.update` and its railway, and `a_m`, a receiver distance in m that replaces
+/// of a scene and its railway, and `a_m`, a receiver distance in m that replaces
 /// `a` keeping the mode, as for the receivers' lines). Returns `{psd: Float64Array,
 /// evaluations: Uint32Array, converged, from, to}`: the PSD values in the curve's unit and
 /// the integrand evaluations per frequency. The blocks of a grid, put side by side, are the
 /// whole curve exactly. Draws nothing: a Web Worker's surface.
 ///
 /// # Errors
-/// A JS `Error` naming the bad key (as `Explorer.update`), or key `range` unless
+/// A JS `Error` naming the bad key (as [`plan`](crate::plan)), or key `range` unless
 /// `from < to <= points`.
 #[wasm_bindgen]
 pub fn compute_curve(
@@ -275,6 +275,9 @@ pub(crate) struct ItemOptions {
 pub(crate) struct Item {
     pub part: Part,
     pub id: usize,
+    /// The same text for the same request (parameters and options): a curve computed for
+    /// one drawing can be drawn again in another with an item of the same key.
+    pub key: String,
     pub params: groundvib_engine::RawParams,
     pub options: ItemOptions,
 }
@@ -290,19 +293,24 @@ impl Item {
         points: usize,
         a_m: Option<f64>,
     ) -> Self {
+        let params = *p.values();
+        let options = ItemOptions {
+            quantity: o.quantity,
+            spectrum: o.spectrum,
+            fmin: o.fmin,
+            fmax: o.fmax.min(F_MAX_HZ),
+            points,
+            railway,
+            a_m,
+        };
+        // Debug prints every f64 so that it reads back exactly: equal texts, equal requests.
+        let key = format!("{params:?}|{options:?}");
         Self {
             part,
             id,
-            params: *p.values(),
-            options: ItemOptions {
-                quantity: o.quantity,
-                spectrum: o.spectrum,
-                fmin: o.fmin,
-                fmax: o.fmax.min(F_MAX_HZ),
-                points,
-                railway,
-                a_m,
-            },
+            key,
+            params,
+            options,
         }
     }
 
@@ -358,7 +366,7 @@ pub(crate) fn read_result(
     Ok((psd, evaluations, converged))
 }
 
-/// The plan as JS (an array of `{part, id, params, options}`).
+/// The plan as JS (an array of `{part, id, key, params, options}`).
 pub(crate) fn plan_to_js(items: &[Item]) -> JsValue {
     convert::to_js(items)
 }

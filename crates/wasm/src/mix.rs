@@ -4,9 +4,9 @@
 //! line is their sum, and each stream is drawn dashed in its own colour under it.
 
 use groundvib_engine::format::sig4;
-use groundvib_engine::mix::{Mix, StreamSpec, MAX_STREAMS};
+use groundvib_engine::mix::{Mix, StreamSpec};
 use groundvib_engine::{Curve, Params};
-use groundvib_wasm_shared::convert::{self, option_error, params_from_js, to_js_error};
+use groundvib_wasm_shared::convert::{self, params_from_js, to_js_error};
 use groundvib_wasm_shared::mix::specs_from_js;
 use groundvib_wasm_shared::plot::{self, Role, Series};
 use groundvib_wasm_shared::small::Dash;
@@ -15,7 +15,6 @@ use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 use crate::compute::{Item, Part};
-use crate::Explorer;
 
 /// A validated stream for the page: its label, axle spacing and complete parameters.
 #[derive(Serialize)]
@@ -77,69 +76,31 @@ pub(crate) fn total_label(streams: usize, a: f64) -> String {
     format!("total of {streams} streams at a = {} m", sig4(a))
 }
 
-#[wasm_bindgen]
-impl Explorer {
-    /// Set a vehicle mix for the next drawings (road mode only): `streams` as for
-    /// [`validate_mix`]; `null` or an empty list removes it (the plot is then the plain
-    /// curve). With a mix the plan's items are the streams (`part: "stream"`, `id` the
-    /// stream's index) instead of the main curve: the plotted model line is their sum, and
-    /// each stream is drawn dashed under it. Returns the number of streams.
-    ///
-    /// # Errors
-    /// A JS `Error` (key `streams`) for a value that is not a list of streams, or more than
-    /// the engine's most; the streams' values are checked against the parameters when drawn
-    /// (as [`validate_mix`]).
-    pub fn set_mix(&mut self, streams: JsValue) -> Result<usize, JsValue> {
-        let specs = specs_from_js(&streams)?;
-        if specs.len() > MAX_STREAMS {
-            return Err(to_js_error(option_error(
-                "streams",
-                format!("{} streams: expected 1 to {}", specs.len(), MAX_STREAMS),
-            )));
-        }
-        self.mix = specs;
-        Ok(self.mix.len())
-    }
+/// The plan's items of a mix: one per stream, on the main curve's grid.
+pub(crate) fn stream_items(mix: &Mix, o: &Options) -> Vec<Item> {
+    mix.streams()
+        .iter()
+        .enumerate()
+        .map(|(i, s)| Item::new(Part::Stream, i, &s.params, None, o, o.points, None))
+        .collect()
 }
 
-impl Explorer {
-    /// The mix's streams on the parameters `p` (`None`: no mix, or railway mode).
-    pub(crate) fn mix_of(
-        &self,
-        p: &Params,
-        railway: bool,
-    ) -> Result<Option<Mix>, groundvib_engine::Error> {
-        if self.mix.is_empty() || railway {
-            return Ok(None);
-        }
-        Mix::new(p, &self.mix).map(Some)
-    }
-
-    /// The plan's items of a mix: one per stream, on the main curve's grid.
-    pub(crate) fn stream_items(mix: &Mix, o: &Options) -> Vec<Item> {
-        mix.streams()
-            .iter()
-            .enumerate()
-            .map(|(i, s)| Item::new(Part::Stream, i, &s.params, None, o, o.points, None))
-            .collect()
-    }
-
-    /// The streams' dashed lines (each in its colour), from their computed curves.
-    pub(crate) fn stream_lines(&self, mix: &Mix, parts: &[Curve]) -> Vec<Series> {
-        mix.streams()
-            .iter()
-            .zip(parts)
-            .enumerate()
-            .map(|(i, (s, c))| Series {
-                label: stream_label(i, &self.mix[i], &s.params),
-                color: plot::station_color(i),
-                dash: Dash::Dashed,
-                role: Role::Stream,
-                distance_m: s.params.values().a,
-                points: plot::positive_points(c),
-            })
-            .collect()
-    }
+/// The streams' dashed lines (each in its colour), from their computed curves; `specs`: the
+/// streams as given.
+pub(crate) fn stream_lines(mix: &Mix, specs: &[StreamSpec], parts: &[Curve]) -> Vec<Series> {
+    mix.streams()
+        .iter()
+        .zip(parts)
+        .enumerate()
+        .map(|(i, (s, c))| Series {
+            label: stream_label(i, &specs[i], &s.params),
+            color: plot::station_color(i),
+            dash: Dash::Dashed,
+            role: Role::Stream,
+            distance_m: s.params.values().a,
+            points: plot::positive_points(c),
+        })
+        .collect()
 }
 
 #[cfg(test)]
@@ -161,7 +122,7 @@ mod tests {
             points: 96,
             ..Options::default()
         };
-        let parts: Vec<Curve> = Explorer::stream_items(&mix, &o)
+        let parts: Vec<Curve> = stream_items(&mix, &o)
             .iter()
             .map(|it| it.request().unwrap().curve())
             .collect();

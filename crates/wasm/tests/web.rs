@@ -1,10 +1,12 @@
 //! Binding tests of the core module in headless Chromium: a JS object in, a validated set or a
-//! named error out; the explorer keeps its last good curve when an update is rejected; the
-//! compute-only surface of the workers (a block of a curve equals the same block of the whole
-//! curve; plan + compute + show draws what update draws).
+//! named error out; the last good drawing stays when a scene is rejected; the compute-only
+//! surface of the workers (a block of a curve equals the same block of the whole curve;
+//! plan + compute + draw draws what render draws). The binding is stateless over its scene:
+//! `Explorer` below is the tests' own page, keeping a scene and the last layout as
+//! web/backend.js does, so that each test reads as the page's calls.
 #![cfg(target_arch = "wasm32")]
 
-use groundvib_wasm::{compute_curve, defaults, validate, Explorer};
+use groundvib_wasm::{compute_curve, defaults, validate};
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::*;
 
@@ -13,6 +15,272 @@ mod support;
 use support::*;
 
 wasm_bindgen_test_configure!(run_in_browser);
+
+/// The tests' page: a scene (pins, receivers, mix, band) and the last drawing's layout over
+/// the stateless binding, with the page's cache of curves by plan key (web/backend.js).
+struct Explorer {
+    canvas: JsValue,
+    pins: Vec<JsValue>,
+    receivers: Vec<f64>,
+    mix: JsValue,
+    band: JsValue,
+    /// The last drawn scene's params and options.
+    drawn: Option<(JsValue, JsValue)>,
+    layout: Option<JsValue>,
+    /// The curves of the last drawing by plan key.
+    cache: Vec<(String, JsValue)>,
+}
+
+impl Explorer {
+    fn new(canvas: web_sys::HtmlCanvasElement) -> Self {
+        Self::on(canvas.into())
+    }
+
+    fn offscreen(canvas: web_sys::OffscreenCanvas) -> Self {
+        Self::on(canvas.into())
+    }
+
+    fn on(canvas: JsValue) -> Self {
+        Self {
+            canvas,
+            pins: Vec::new(),
+            receivers: Vec::new(),
+            mix: JsValue::NULL,
+            band: JsValue::NULL,
+            drawn: None,
+            layout: None,
+            cache: Vec::new(),
+        }
+    }
+
+    fn scene(&self, params: &JsValue, options: &JsValue) -> JsValue {
+        let pins: js_sys::Array = self.pins.iter().cloned().collect();
+        let receivers: js_sys::Array = self.receivers.iter().map(|d| JsValue::from(*d)).collect();
+        let mut fields = vec![
+            ("params", params.clone()),
+            ("pins", pins.into()),
+            ("receivers", receivers.into()),
+            ("mix", self.mix.clone()),
+            ("band", self.band.clone()),
+        ];
+        if !options.is_undefined() {
+            fields.push(("options", options.clone()));
+        }
+        obj(&fields)
+    }
+
+    fn keep(&mut self, params: JsValue, options: JsValue, layout: JsValue) -> JsValue {
+        self.drawn = Some((params, options));
+        let summary = get(&layout, "summary");
+        self.layout = Some(layout);
+        summary
+    }
+
+    /// Compute and draw on the calling thread (`render`).
+    fn update(&mut self, params: JsValue, options: JsValue) -> Result<JsValue, JsValue> {
+        let layout = groundvib_wasm::render(self.canvas.clone(), self.scene(&params, &options))?;
+        Ok(self.keep(params, options, layout))
+    }
+
+    /// The items not cached from the last drawing.
+    fn plan(&self, params: JsValue, options: JsValue) -> Result<JsValue, JsValue> {
+        let all = js_sys::Array::from(&groundvib_wasm::plan(self.scene(&params, &options))?);
+        let todo: js_sys::Array = all
+            .iter()
+            .filter(|it| {
+                let key = get(it, "key").as_string().unwrap();
+                !self.cache.iter().any(|(k, _)| *k == key)
+            })
+            .collect();
+        Ok(todo.into())
+    }
+
+    /// Draw from computed `results` and the cached curves of the scene's other items.
+    fn show(
+        &mut self,
+        params: JsValue,
+        options: JsValue,
+        results: js_sys::Array,
+    ) -> Result<JsValue, JsValue> {
+        let scene = self.scene(&params, &options);
+        let all = js_sys::Array::from(&groundvib_wasm::plan(scene.clone())?);
+        let given = results.clone();
+        let mut cache = Vec::new();
+        for it in all.iter() {
+            let key = get(&it, "key").as_string().unwrap();
+            let same =
+                |r: &JsValue| get(r, "part") == get(&it, "part") && get(r, "id") == get(&it, "id");
+            if let Some(r) = given.iter().find(|r| same(r)) {
+                cache.push((key, r));
+            } else if let Some((_, r)) = self.cache.iter().find(|(k, _)| *k == key) {
+                let r = obj(&[
+                    ("part", get(&it, "part")),
+                    ("id", get(&it, "id")),
+                    ("psd", get(r, "psd")),
+                    ("evaluations", get(r, "evaluations")),
+                    ("converged", get(r, "converged")),
+                ]);
+                results.push(&r);
+                cache.push((key, r));
+            }
+        }
+        let layout = groundvib_wasm::draw(self.canvas.clone(), scene, results)?;
+        self.cache = cache;
+        Ok(self.keep(params, options, layout))
+    }
+
+    fn redraw(&mut self) -> Result<(), JsValue> {
+        if let Some((p, o)) = self.drawn.clone() {
+            self.update(p, o)?;
+        }
+        Ok(())
+    }
+
+    fn layout(&self) -> JsValue {
+        self.layout.clone().unwrap_or(JsValue::NULL)
+    }
+
+    fn curve(&self) -> JsValue {
+        self.layout
+            .as_ref()
+            .map_or(JsValue::NULL, |l| get(l, "curve"))
+    }
+
+    fn probe(&self, x: f64) -> JsValue {
+        groundvib_wasm::probe(self.layout(), x)
+    }
+
+    fn band_at(&self, x: f64) -> JsValue {
+        groundvib_wasm::band_at(self.layout(), x)
+    }
+
+    fn legend(&self) -> JsValue {
+        self.layout.as_ref().map_or_else(
+            || js_sys::Array::new().into(),
+            |l| get(&get(l, "summary"), "legend"),
+        )
+    }
+
+    fn overlay_curves(&self) -> JsValue {
+        self.layout
+            .as_ref()
+            .map_or_else(|| js_sys::Array::new().into(), |l| get(l, "overlay"))
+    }
+
+    /// Add a pin; the binding judges the list (`validate_pins`).
+    fn add_pin(&mut self, params: JsValue, railway: JsValue) -> Result<usize, JsValue> {
+        self.pins
+            .push(obj(&[("params", params), ("railway", railway)]));
+        let list: js_sys::Array = self.pins.iter().cloned().collect();
+        match groundvib_wasm::validate_pins(list.into()) {
+            Ok(_) => Ok(self.pins.len()),
+            Err(e) => {
+                self.pins.pop();
+                Err(e)
+            }
+        }
+    }
+
+    /// Pin the last drawn parameters (and railway).
+    fn pin(&mut self) -> Result<usize, JsValue> {
+        let Some(l) = self.layout.clone() else {
+            return Err(js_sys::Error::new("no curve to pin yet").into());
+        };
+        let railway = self.drawn.as_ref().map_or(JsValue::NULL, |(_, o)| {
+            if o.is_object() {
+                get(o, "railway")
+            } else {
+                JsValue::NULL
+            }
+        });
+        self.add_pin(get(&l, "params"), railway)
+    }
+
+    fn pin_params(&mut self, params: JsValue, options: JsValue) -> Result<usize, JsValue> {
+        let railway = if options.is_object() {
+            get(&options, "railway")
+        } else {
+            JsValue::NULL
+        };
+        self.add_pin(params, railway)
+    }
+
+    /// The pins, complete (as the binding reads them).
+    fn complete_pins(&self) -> js_sys::Array {
+        let list: js_sys::Array = self.pins.iter().cloned().collect();
+        js_sys::Array::from(&groundvib_wasm::validate_pins(list.into()).unwrap())
+    }
+
+    fn pinned_params(&self) -> JsValue {
+        let out: js_sys::Array = self
+            .complete_pins()
+            .iter()
+            .map(|p| get(&p, "params"))
+            .collect();
+        out.into()
+    }
+
+    fn pinned_railways(&self) -> JsValue {
+        let out: js_sys::Array = self
+            .complete_pins()
+            .iter()
+            .map(|p| get(&p, "railway"))
+            .collect();
+        out.into()
+    }
+
+    fn clear_pins(&mut self) {
+        self.pins.clear();
+    }
+
+    fn pin_count(&self) -> usize {
+        self.pins.len()
+    }
+
+    fn set_receivers(&mut self, distances_m: Vec<f64>) -> Result<usize, JsValue> {
+        groundvib_wasm::validate_receivers(distances_m.clone())?;
+        self.receivers = distances_m;
+        Ok(self.receivers.len())
+    }
+
+    fn set_mix(&mut self, streams: JsValue) -> Result<usize, JsValue> {
+        self.mix = streams;
+        Ok(if self.mix.is_null() {
+            0
+        } else {
+            array_len(&self.mix) as usize
+        })
+    }
+
+    /// Put a band on (`null`: off) and draw again; the new legend.
+    fn set_band(&mut self, band: JsValue) -> Result<JsValue, JsValue> {
+        self.band = band;
+        self.redraw()?;
+        Ok(self.legend())
+    }
+
+    fn set_band_stale(&mut self, stale: bool) -> bool {
+        if self.band.is_null() {
+            return false;
+        }
+        let _ = js_sys::Reflect::set(&self.band, &"stale".into(), &stale.into());
+        let _ = self.redraw();
+        true
+    }
+
+    /// Draw the last scene on another canvas at pixel ratio `dpr`.
+    fn draw_on(&self, canvas: &web_sys::HtmlCanvasElement, dpr: f64) -> Result<(), JsValue> {
+        let Some((p, o)) = &self.drawn else {
+            return Err(js_sys::Error::new("no curve to draw yet").into());
+        };
+        let options = js_sys::Object::assign(
+            &js_sys::Object::new(),
+            &js_sys::Object::from(if o.is_object() { o.clone() } else { obj(&[]) }),
+        );
+        let _ = js_sys::Reflect::set(&options, &"dpr".into(), &dpr.into());
+        groundvib_wasm::render(canvas.clone().into(), self.scene(p, &options.into())).map(|_| ())
+    }
+}
 
 #[wasm_bindgen_test]
 fn partial_object_is_completed_with_defaults() {
@@ -622,8 +890,8 @@ fn context_of(c: &JsValue) -> web_sys::CanvasRenderingContext2d {
 }
 
 #[wasm_bindgen_test]
-fn an_offscreen_explorer_paints_and_a_layout_only_one_lays_out_the_same_plot_unpainted() {
-    // the plot worker's explorer on an OffscreenCanvas paints the plot (a white background
+fn an_offscreen_canvas_and_a_page_canvas_paint_the_same_plot_with_the_same_layout() {
+    // the plot worker draws on an OffscreenCanvas: the plot is painted (a white background
     // first: every pixel)
     let off = off();
     let mut worker = Explorer::offscreen(off.clone());
@@ -632,15 +900,21 @@ fn an_offscreen_explorer_paints_and_a_layout_only_one_lays_out_the_same_plot_unp
         painted(&context_of(&off.clone().into()), 800, 500),
         800 * 500
     );
-    // the page's explorer after stop_painting: nothing on its canvas ...
+    // the page draws the same scene on its canvas: painted too ...
     let page = canvas();
     let mut own = Explorer::new(page.clone());
-    own.stop_painting();
     let b = own.update(obj(&[]), JsValue::UNDEFINED).unwrap();
-    assert_eq!(painted(&context_of(&page.clone().into()), 800, 500), 0);
-    // ... but the same layout: the same summary, and the same curve point under every pixel
+    assert_eq!(
+        painted(&context_of(&page.clone().into()), 800, 500),
+        800 * 500
+    );
+    // ... with the same layout: the same summary, and the same curve point under every pixel
     let json = |v: &JsValue| js_sys::JSON::stringify(v).unwrap().as_string().unwrap();
     assert_eq!(json(&a), json(&b));
+    assert_eq!(
+        json(&get(&worker.layout(), "frame")),
+        json(&get(&own.layout(), "frame"))
+    );
     for x in (0..800).step_by(50) {
         let x = f64::from(x);
         assert_eq!(
@@ -653,17 +927,25 @@ fn an_offscreen_explorer_paints_and_a_layout_only_one_lays_out_the_same_plot_unp
         !own.probe(400.0).is_null(),
         "the middle of the plot is in the plot area"
     );
-    // draw_on still paints the plot (the PNG export), on the canvas it is given
+    // the layout says where it drew without a canvas to ask: a layout that is not one
+    // probes as nothing
+    assert!(groundvib_wasm::probe(JsValue::NULL, 400.0).is_null());
+    assert!(groundvib_wasm::probe(obj(&[("frame", 3.into())]), 400.0).is_null());
+    // draw paints the plot on the canvas it is given (the PNG export)
     let png = canvas();
     own.draw_on(&png, 1.0).unwrap();
     assert_eq!(
         painted(&context_of(&png.clone().into()), 800, 500),
         800 * 500
     );
-    // a redraw lays out only, until the explorer paints again
-    own.redraw().unwrap();
-    assert_eq!(painted(&context_of(&page.clone().into()), 800, 500), 0);
-    own.start_painting();
-    own.redraw().unwrap();
-    assert_eq!(painted(&context_of(&page.into()), 800, 500), 800 * 500);
+    // a scene with an unknown field is refused by name; nothing but a canvas is drawn on
+    let e = groundvib_wasm::plan(obj(&[
+        ("params", obj(&[])),
+        ("pinz", js_sys::Array::new().into()),
+    ]))
+    .unwrap_err();
+    assert_eq!(error_key(&e).as_deref(), Some("scene"));
+    assert!(message(&e).contains("pinz"), "{}", message(&e));
+    let e = groundvib_wasm::render(obj(&[]), obj(&[("params", obj(&[]))])).unwrap_err();
+    assert_eq!(error_key(&e).as_deref(), Some("canvas"));
 }
