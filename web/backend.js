@@ -52,6 +52,8 @@ export function explorerBackend({ wasm, canvas, pool = null, plotter = null, siz
   let cache = new Map();
   /** The last drawing: {scene, results, layout}. */
   let last = null;
+  /** Called with each drawing ({scene, layout}) once it is on the plot. */
+  const watchers = new Set();
   /** The plot worker has drawn: its canvas covers the page's, which is not painted now. */
   function takeOver() {
     if (takenOver || !plotter.isReady()) return;
@@ -139,6 +141,7 @@ export function explorerBackend({ wasm, canvas, pool = null, plotter = null, siz
       }
       remember(result.plan, result.results);
       last = { scene, results: result.results, layout };
+      for (const fn of watchers) fn(last);
       const main = result.results.find((r) => r.part === "main");
       if (main && main.evaluations.length > 1) lastEvals = main.evaluations;
       result.layout = layout;
@@ -169,6 +172,11 @@ export function explorerBackend({ wasm, canvas, pool = null, plotter = null, siz
     },
     /** The last drawing: {scene, results, layout} (null before the first). */
     last: () => last,
+    /** Call `fn({scene, results, layout})` after each drawing; returns the unsubscribe function. */
+    onDrawn(fn) {
+      watchers.add(fn);
+      return () => watchers.delete(fn);
+    },
     /** Add a layer; it is called at once with the drawing already on the plot, if any. */
     addLayer(fn) {
       layers.push(fn);
@@ -215,6 +223,11 @@ export function plotView(wasm, backend) {
     pinned_railways: () => read((l) => l.pins.map((p) => p.railway), []),
     /** How many pins are drawn. */
     pin_count: () => read((l) => l.pins.length, 0),
+    /**
+     * Call `fn({params, railway})` with what each drawing from now on shows (its parameters,
+     * complete, and its railway or null); returns the unsubscribe function.
+     */
+    onDraw: (fn) => backend.onDrawn(({ scene, layout }) => fn({ params: layout.params, railway: scene.options.railway })),
     /** Draw the last drawing again on `canvas` (sized by the caller) at pixel ratio `dpr`. */
     draw_on(canvas, dpr) {
       const d = backend.last();

@@ -2,8 +2,8 @@
 // common speed, each a vehicle preset (or the sliders' own vehicle, "custom") with its flow
 // and axles per vehicle; independent streams add their load spectra, so the plotted ground PSD
 // is the sum of the streams' (engine model::mix, as `groundvib psd --mix FILE.json`). Each
-// stream is computed in the pool of workers as a line of the drawing's plan; the Explorer
-// draws the total solid and each stream dashed in its colour (crates/wasm/src/mix.rs).
+// stream is computed in the pool of workers as a line of the drawing's plan; the drawing of
+// the scene shows the total solid and each stream dashed in its colour (crates/wasm/src/mix.rs).
 //
 // The mix lives in the page model's `mix` field: null, or [{preset (a vehicle preset's key,
 // null for the sliders' vehicle), flow_per_hour, axles}]; the link writes it as

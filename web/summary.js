@@ -3,7 +3,7 @@
 // URL, the style is in the file): the parameters with their units, the one-third-octave
 // velocity bands with the verdicts of the criteria ticked in the bands panel, the overall
 // level, the velocity's time statistics with the estimated PPV beside DIN 4150-3, the caveats
-// and the version. The content is the engine's `assess::report` (Explorer.report); this
+// and the version. The content is the engine's `assess::report` (the assess module's report); this
 // module only lays it out. Everything from the state goes through escape().
 import { download } from "./share.js";
 import { fmt } from "./format.js";

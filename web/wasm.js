@@ -25,7 +25,7 @@ async function compile(url) {
   return WebAssembly.compile(await response.arrayBuffer());
 }
 
-/** Resolves to the wasm bindings (`Explorer`, `specs()`, `compute_curve()`, ...), started once. */
+/** Resolves to the wasm bindings (`plan()`, `draw()`, `specs()`, `compute_curve()`, ...), started once. */
 export function loadWasm() {
   if (!ready) {
     ready = (async () => {

@@ -27,8 +27,8 @@ const settle = async () => {
 
 /**
  * Record, in the page, every fragment the page writes (history.replaceState) and every value
- * the explorer is asked to draw (Explorer.update), so that a half-finished value cannot slip
- * through between two looks.
+ * the main plot draws (each drawing's parameters and railway), so that a half-finished value
+ * cannot slip through between two looks.
  */
 function watch(p) {
   return p.evaluate(() => {
@@ -39,12 +39,9 @@ function watch(p) {
       replace(...args);
       window.__writes.push(location.hash);
     };
-    const e = window.groundvibExplorer;
-    const update = e.update.bind(e);
-    e.update = (params, options) => {
-      window.__draws.push({ params: { ...params }, railway: options.railway ? { ...options.railway } : null });
-      return update(params, options);
-    };
+    window.groundvibExplorer.onDraw(({ params, railway }) => {
+      window.__draws.push({ params: { ...params }, railway: railway ? { ...railway } : null });
+    });
   });
 }
 

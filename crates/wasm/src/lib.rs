@@ -233,6 +233,15 @@ pub fn road_classes() -> JsValue {
     convert::to_js(&list)
 }
 
+/// A layout or a list of pins as JS: plain objects, and `null` (not `undefined`) for what is
+/// absent (a road pin's railway, no band).
+fn to_js_nulls<T: Serialize + ?Sized>(v: &T) -> JsValue {
+    let ser = serde_wasm_bindgen::Serializer::new()
+        .serialize_maps_as_objects(true)
+        .serialize_missing_as_null(true);
+    v.serialize(&ser).unwrap_or(JsValue::NULL)
+}
+
 /// What a drawing paints on: a page's `<canvas>` or an `OffscreenCanvas` (in the page's plot
 /// worker, `web/plot-worker.js`, the canvas above the main plot handed over by
 /// `transferControlToOffscreen`).
@@ -311,7 +320,7 @@ pub fn draw(canvas: JsValue, scene: JsValue, results: js_sys::Array) -> Result<J
     let s = Scene::from_js(&scene)?;
     let composed = s.compose(s.computed(&results)?)?;
     let layout = composed.paint(&target, &s, &s.options)?;
-    Ok(convert::to_js(&layout))
+    Ok(to_js_nulls(&layout))
 }
 
 /// Compute and draw `scene` on `canvas` on the calling thread (as [`plan`], then
@@ -330,7 +339,7 @@ pub fn render(canvas: JsValue, scene: JsValue) -> Result<JsValue, JsValue> {
         computed.push((item, c));
     }
     let layout = s.compose(computed)?.paint(&target, &s, &s.options)?;
-    Ok(convert::to_js(&layout))
+    Ok(to_js_nulls(&layout))
 }
 
 /// The fields of a layout that [`probe`] and [`band_at`] read.
@@ -411,9 +420,7 @@ pub fn band_at(layout: JsValue, x: f64) -> JsValue {
 /// A JS `Error` naming the bad key of a pin, or key `pins` for too many.
 #[wasm_bindgen]
 pub fn validate_pins(pins: JsValue) -> Result<JsValue, JsValue> {
-    Ok(convert::to_js(&scene::pins_out(&pins::pins_from_js(
-        &pins,
-    )?)))
+    Ok(to_js_nulls(&scene::pins_out(&pins::pins_from_js(&pins)?)))
 }
 
 /// Validate the extra receivers' distances (m, at most [`MAX_RECEIVERS`]), as a scene's
