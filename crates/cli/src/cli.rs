@@ -6,7 +6,10 @@
 //!
 //! Parameters are assembled in one order: defaults (the paper's values), then the `--params`
 //! file, then each `--set KEY=VALUE` in the order given; the result is validated once by
-//! [`Params::new`].
+//! [`Params::new`]. The file is read once ([`ParamsFile`]), view and all: the fields of the
+//! page's view that change an answer (the railway, the vehicle mix, the quantity and
+//! convention, the axles per vehicle, the simulation's settings) are used or refused, never
+//! dropped.
 
 use std::ffi::OsString;
 use std::fmt::Write as _;
@@ -38,6 +41,7 @@ use groundvib_engine::{
 use serde_json::Value;
 
 use crate::measured::{self, AnalyzeArgs, FitArgs, SourceArgs};
+use crate::params_file::{json_kind, ParamsFile};
 
 const TAU: f64 = core::f64::consts::TAU;
 
@@ -105,9 +109,9 @@ pub struct SensitivityArgs {
     /// The model: parameters and, optionally, the railway.
     #[command(flatten)]
     pub model: ModelArgs,
-    /// Which ground motion's band RMS.
-    #[arg(long, value_enum, default_value_t = QuantityArg::Acceleration)]
-    pub quantity: QuantityArg,
+    /// Which ground motion's band RMS [default: the parameter file's view, else acceleration].
+    #[arg(long, value_enum)]
+    pub quantity: Option<QuantityArg>,
     /// The band [default: 0.5 to 100 Hz].
     #[command(flatten)]
     pub band: BandArgs,
@@ -129,39 +133,32 @@ pub struct SimulateArgs {
     /// Parameters.
     #[command(flatten)]
     pub params: ParamArgs,
-    /// Number of independent realisations averaged.
-    #[arg(long, value_name = "N", default_value_t = 64)]
-    pub realisations: usize,
+    /// Number of independent realisations averaged [default: the parameter file's
+    /// `view.simulation.realisations`, else 64].
+    #[arg(long, value_name = "N")]
+    pub realisations: Option<usize>,
     /// Seed (realisation i uses its own seed drawn from this one: the same seed gives the same
     /// output everywhere).
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
     /// Length of the ring road, m (the frequency step is v/L; the Rayleigh peaks are resolved
-    /// where Dω²L/2v_R ≥ 2π).
-    #[arg(
-        long,
-        value_name = "M",
-        default_value_t = 4096.0,
-        allow_negative_numbers = true
-    )]
-    pub length: f64,
+    /// where Dω²L/2v_R ≥ 2π) [default: the parameter file's `view.simulation.length_m`, else
+    /// 4096].
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    pub length: Option<f64>,
     /// Lowest frequency printed, Hz [default: the lowest resolved one].
     #[arg(long, value_name = "F", allow_negative_numbers = true)]
     pub fmin: Option<f64>,
-    /// Highest frequency simulated, Hz.
-    #[arg(
-        long,
-        value_name = "F",
-        default_value_t = 30.0,
-        allow_negative_numbers = true
-    )]
-    pub fmax: f64,
-    /// Which ground motion.
-    #[arg(long, value_enum, default_value_t = QuantityArg::Acceleration)]
-    pub quantity: QuantityArg,
-    /// Spectral convention.
-    #[arg(long, value_enum, default_value_t = SpectrumArg::OneSidedHz)]
-    pub spectrum: SpectrumArg,
+    /// Highest frequency simulated, Hz [default: the parameter file's
+    /// `view.simulation.f_max_hz`, else 30].
+    #[arg(long, value_name = "F", allow_negative_numbers = true)]
+    pub fmax: Option<f64>,
+    /// Which ground motion [default: the parameter file's view, else acceleration].
+    #[arg(long, value_enum)]
+    pub quantity: Option<QuantityArg>,
+    /// Spectral convention [default: the parameter file's view, else one-sided-hz].
+    #[arg(long, value_enum)]
+    pub spectrum: Option<SpectrumArg>,
     /// Output format: CSV `frequency_hz,simulated,theory`, or JSON with the χ² band too.
     #[arg(long, value_enum, default_value_t = Format::Csv)]
     pub format: Format,
@@ -185,6 +182,10 @@ pub struct ReportArgs {
     /// A criterion to assess (repeatable) [default: iso-perception and fta-cat1].
     #[arg(long, value_name = "ID")]
     pub criterion: Vec<String>,
+    /// A vehicle mix file, as for `psd --mix`: the report is of the streams' total. A
+    /// parameter file's `view.mix` is used the same way; give one of them.
+    #[arg(long, value_name = "FILE.json", conflicts_with = "railway")]
+    pub mix: Option<PathBuf>,
     /// The band of the assessment [default: 1 to 80 Hz, the criteria's range].
     #[command(flatten)]
     pub band: BandArgs,
@@ -211,6 +212,10 @@ pub struct BandsArgs {
     /// criteria`).
     #[arg(long, value_name = "ID")]
     pub criterion: Vec<String>,
+    /// A vehicle mix file, as for `psd --mix`: the bands are of the streams' total (per band
+    /// `√Σ rms²`). A parameter file's `view.mix` is used the same way; give one of them.
+    #[arg(long, value_name = "FILE.json", conflicts_with = "railway")]
+    pub mix: Option<PathBuf>,
     /// The band of the assessment [default: 1 to 80 Hz, the criteria's range].
     #[command(flatten)]
     pub band: BandArgs,
@@ -260,9 +265,13 @@ pub struct StatsArgs {
     /// The model: parameters and, optionally, the railway.
     #[command(flatten)]
     pub model: ModelArgs,
-    /// Which ground motion.
-    #[arg(long, value_enum, default_value_t = QuantityArg::Acceleration)]
-    pub quantity: QuantityArg,
+    /// Which ground motion [default: the parameter file's view, else acceleration].
+    #[arg(long, value_enum)]
+    pub quantity: Option<QuantityArg>,
+    /// A vehicle mix file, as for `psd --mix`: the statistics are of the streams' total (their
+    /// moments add). A parameter file's `view.mix` is used the same way; give one of them.
+    #[arg(long, value_name = "FILE.json", conflicts_with = "railway")]
+    pub mix: Option<PathBuf>,
     /// The band [default: 0.5 to 100 Hz].
     #[command(flatten)]
     pub band: BandArgs,
@@ -286,9 +295,9 @@ pub struct SynthArgs {
     /// Parameters.
     #[command(flatten)]
     pub params: ParamArgs,
-    /// Which ground motion.
-    #[arg(long, value_enum, default_value_t = QuantityArg::Acceleration)]
-    pub quantity: QuantityArg,
+    /// Which ground motion [default: the parameter file's view, else acceleration].
+    #[arg(long, value_enum)]
+    pub quantity: Option<QuantityArg>,
     /// Sample rate, Hz.
     #[arg(long, value_name = "HZ", default_value_t = 200.0)]
     pub sample_rate: f64,
@@ -319,7 +328,10 @@ pub enum SynthFormat {
 /// Where the parameters come from.
 #[derive(Debug, Args)]
 pub struct ParamArgs {
-    /// JSON parameter file: one flat object of canonical keys; missing keys take the defaults.
+    /// JSON parameter file: one flat object of canonical keys (missing keys take the
+    /// defaults), and optionally the page's `view` (its mode, railway, vehicle mix, quantity,
+    /// convention, axles per vehicle and simulation settings are used or refused; see the
+    /// guide).
     #[arg(long, value_name = "FILE.json")]
     pub params: Option<PathBuf>,
     /// ISO 8608 road class A..H: sets `s_y0` to the class mean, `n` = 2 and `gamma0` = 1
@@ -341,15 +353,15 @@ pub struct ParamArgs {
     /// from the speed (after `--set` and `--speed-kmh`; not with `--set u0=…`).
     #[arg(long, value_name = "VEH_PER_HOUR", allow_negative_numbers = true)]
     pub flow: Option<f64>,
-    /// Axles per vehicle for `--flow`.
+    /// Axles per vehicle for `--flow` [default: the parameter file's `view.traffic.axles`,
+    /// else 2].
     #[arg(
         long,
         value_name = "K",
-        default_value_t = traffic::DEFAULT_AXLES_PER_VEHICLE,
         requires = "flow",
         allow_negative_numbers = true
     )]
-    pub axles: f64,
+    pub axles: Option<f64>,
 }
 
 /// The model a command assesses: the parameters and, optionally, the railway.
@@ -370,35 +382,76 @@ struct Built {
     config: Option<RailwayConfig>,
     /// The railway validated with the parameters.
     railway: Option<Railway>,
+    /// The model of one stream (or the railway).
     model: Model,
-    /// The validity notes that apply.
+    /// The vehicle mix (`--mix`, or the file's `view.mix`), when there is one: the commands
+    /// that take one compute with it instead of `model`.
+    mix: Option<Mix>,
+    /// The parameter file, when one was given.
+    file: Option<ParamsFile>,
+    /// The validity notes that apply (of the mix, when there is one).
     warnings: Vec<String>,
 }
 
 impl ModelArgs {
-    /// The parameters, the railway (`--railway`, or a parameter file's view), the model and
-    /// its validity notes.
+    /// The parameters, the railway (`--railway`, or a parameter file's view), the vehicle mix
+    /// (`mix`: the command's `--mix`, or the file's `view.mix`), the model and its validity
+    /// notes.
     ///
     /// # Errors
-    /// [`Failure::Input`] naming the bad option, file or field.
-    fn build(&self) -> Result<Built, Failure> {
-        let params = assemble_params(&self.params)?;
-        let config = railway_choice(&self.params, self.railway.as_ref())?;
-        let railway = match &config {
-            Some(c) => Some(
-                c.build(&params)
-                    .map_err(|e| Failure::Input(format!("--railway: {e}")))?,
-            ),
+    /// [`Failure::Input`] naming the bad option, file or field; a mix together with a
+    /// railway.
+    fn build(&self, mix: Option<&Path>) -> Result<Built, Failure> {
+        let Assembled { params, file } = assemble(&self.params)?;
+        let mix_in = mix_input(mix, file.as_ref(), &self.params)?;
+        let choice = railway_choice(file.as_ref(), self.railway.as_ref())?;
+        if let (Some(m), Some(_)) = (&mix_in, &choice) {
+            return Err(Failure::Input(format!(
+                "--railway: the {} is a mix of road vehicles, not with a railway: give one",
+                m.source
+            )));
+        }
+        let (config, railway) = match choice {
+            Some((c, source)) => {
+                let r = c
+                    .build(&params)
+                    .map_err(|e| Failure::Input(format!("{source}: {e}")))?;
+                (Some(c), Some(r))
+            }
+            None => (None, None),
+        };
+        let (model, mut warnings) = model_for(&params, config.as_ref())?;
+        let mix = match mix_in {
+            Some(m) => {
+                let mix = m.build(&params)?;
+                warnings = mix_warnings(&params, &mix);
+                Some(mix)
+            }
             None => None,
         };
-        let (model, warnings) = model_for(&params, config.as_ref())?;
         Ok(Built {
             params,
             config,
             railway,
             model,
+            mix,
+            file,
             warnings,
         })
+    }
+
+    /// [`ModelArgs::build`] for a command that computes one traffic stream (`command`, e.g.
+    /// "`groundvib solve`"): a parameter file with a vehicle mix is refused, naming
+    /// `view.mix`.
+    ///
+    /// # Errors
+    /// As [`ModelArgs::build`]; [`Failure::Input`] naming `view.mix`.
+    fn build_one_stream(&self, command: &str) -> Result<Built, Failure> {
+        let built = self.build(None)?;
+        if let Some(f) = &built.file {
+            f.refuse_mix(command)?;
+        }
+        Ok(built)
     }
 }
 
@@ -446,15 +499,17 @@ pub struct PsdArgs {
     /// Number of log-spaced points [default: 512].
     #[arg(long, value_name = "N")]
     pub points: Option<usize>,
-    /// Which ground motion.
-    #[arg(long, value_enum, default_value_t = QuantityArg::Acceleration)]
-    pub quantity: QuantityArg,
-    /// Spectral convention: one-sided per Hz, or two-sided per rad/s.
-    #[arg(long, value_enum, default_value_t = SpectrumArg::OneSidedHz)]
-    pub spectrum: SpectrumArg,
-    /// How the half-space transform is evaluated (literal is about 1000 times slower).
-    #[arg(long, value_enum, default_value_t = MethodArg::ClosedForm)]
-    pub method: MethodArg,
+    /// Which ground motion [default: the parameter file's view, else acceleration].
+    #[arg(long, value_enum)]
+    pub quantity: Option<QuantityArg>,
+    /// Spectral convention: one-sided per Hz, or two-sided per rad/s [default: the parameter
+    /// file's view, else one-sided-hz].
+    #[arg(long, value_enum)]
+    pub spectrum: Option<SpectrumArg>,
+    /// How the half-space transform is evaluated (literal is about 1000 times slower)
+    /// [default: closed-form].
+    #[arg(long, value_enum)]
+    pub method: Option<MethodArg>,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Csv)]
     pub format: Format,
@@ -489,7 +544,8 @@ pub struct PsdArgs {
     /// "axles": 2}, {"preset": "truck", "flow_per_hour": 80}]}` (each stream: an optional
     /// `label`, an optional vehicle `preset`, any vehicle keys m1, sigma_m1, w0, mu, omega1,
     /// omega2, xi1, xi2, its `flow_per_hour` and `axles`, default 2). The ground PSD is the
-    /// sum of the streams'; the output adds one column (CSV) or array (JSON) per stream.
+    /// sum of the streams'; the output adds one column (CSV) or array (JSON) per stream. A
+    /// parameter file's `view.mix` (the page's mix) is used the same way; give one of them.
     #[arg(long, value_name = "FILE.json", conflicts_with_all = ["railway", "train", "source_spectrum", "method"])]
     pub mix: Option<PathBuf>,
     /// Trains instead of road traffic: `CARS:CAR_M:BOGIE_M:AXLE_M:AXLE_KG` (identical cars
@@ -727,15 +783,22 @@ where
     }
 }
 
+/// The parameters of a command and the parameter file they were read from.
+#[derive(Debug)]
+pub struct Assembled {
+    /// The parameters, validated.
+    pub params: Params,
+    /// The `--params` file (its view included), when one was given.
+    pub file: Option<ParamsFile>,
+}
+
 /// Defaults, then the file, then each `--set`, validated once.
 ///
 /// # Errors
 /// [`Failure::Input`] naming the file, key, value or range that is wrong.
-pub fn assemble_params(args: &ParamArgs) -> Result<Params, Failure> {
-    let mut raw = match &args.params {
-        Some(path) => read_params_file(path)?,
-        None => RawParams::default(),
-    };
+pub fn assemble(args: &ParamArgs) -> Result<Assembled, Failure> {
+    let file = args.params.as_deref().map(ParamsFile::read).transpose()?;
+    let mut raw = file.as_ref().map_or_else(RawParams::default, |f| f.raw);
     if let Some(c) = &args.road_class {
         let class = IsoClass::parse(c).ok_or_else(|| {
             Failure::Input(format!(
@@ -760,13 +823,8 @@ pub fn assemble_params(args: &ParamArgs) -> Result<Params, Failure> {
         apply_assignment(&mut raw, assignment)
             .map_err(|e| Failure::Input(format!("--set: {e}")))?;
     }
-    let set_key = |key: &str| {
-        args.set
-            .iter()
-            .any(|a| a.split('=').next().map(str::trim) == Some(key))
-    };
     if let Some(kmh) = args.speed_kmh {
-        if set_key("v") {
+        if sets_key(args, "v") {
             return Err(Failure::Input(
                 "--speed-kmh and --set v=… both set the speed: give one".into(),
             ));
@@ -784,18 +842,18 @@ pub fn assemble_params(args: &ParamArgs) -> Result<Params, Failure> {
         raw.v = kmh / 3.6;
     }
     if let Some(flow) = args.flow {
-        if set_key("u0") {
+        if sets_key(args, "u0") {
             return Err(Failure::Input(
                 "--flow and --set u0=… both set the axle spacing: give one".into(),
             ));
         }
-        let u0 = traffic::axle_spacing_from_flow(raw.v, flow, args.axles)
+        let axles = axles_per_vehicle(args, file.as_ref());
+        let u0 = traffic::axle_spacing_from_flow(raw.v, flow, axles)
             .map_err(|e| Failure::Input(format!("--flow: {e}")))?;
         let spec = params::spec("u0")?;
         if !spec.accepts(u0) {
             return Err(Failure::Input(format!(
-                "--flow {flow} --axles {} at v = {} m/s gives the mean axle spacing u0 = {} m, outside {}",
-                args.axles,
+                "--flow {flow} --axles {axles} at v = {} m/s gives the mean axle spacing u0 = {} m, outside {}",
                 raw.v,
                 groundvib_engine::format::sig4(u0),
                 spec.allowed
@@ -803,118 +861,161 @@ pub fn assemble_params(args: &ParamArgs) -> Result<Params, Failure> {
         }
         raw.u0 = u0;
     }
-    Ok(Params::new(raw)?)
+    Ok(Assembled {
+        params: Params::new(raw)?,
+        file,
+    })
 }
 
-/// Read a params file: one flat JSON object of canonical keys with numeric values.
-///
-/// Keys and values are checked one by one (rather than by serde alone) so that the message
-/// names the unknown key or the non-numeric value, together with the file.
+/// Whether a `--set` of `args` sets `key`.
+fn sets_key(args: &ParamArgs, key: &str) -> bool {
+    args.set
+        .iter()
+        .any(|a| a.split('=').next().map(str::trim) == Some(key))
+}
+
+/// The axles per vehicle: `--axles`, else the file's `view.traffic.axles`, else 2.
+fn axles_per_vehicle(args: &ParamArgs, file: Option<&ParamsFile>) -> f64 {
+    args.axles
+        .or_else(|| file.and_then(ParamsFile::axles))
+        .unwrap_or(traffic::DEFAULT_AXLES_PER_VEHICLE)
+}
+
+/// [`assemble`] for a command of one road stream (`command`, e.g. "`groundvib fit`"): a file
+/// in railway mode or with a vehicle mix is refused, naming the view's field.
 ///
 /// # Errors
-/// [`Failure::Input`] for an unreadable file, invalid JSON, a non-object, an unknown key or a
-/// non-numeric value.
-pub fn read_params_file(path: &Path) -> Result<RawParams, Failure> {
-    let shown = path.display();
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| Failure::Input(format!("cannot read params file `{shown}`: {e}")))?;
-    let value: Value = serde_json::from_str(&text)
-        .map_err(|e| Failure::Input(format!("params file `{shown}` is not valid JSON: {e}")))?;
-    let Value::Object(map) = value else {
-        return Err(Failure::Input(format!(
-            "params file `{shown}` must be one flat JSON object of parameter keys, found {}",
-            json_kind(&value)
-        )));
-    };
-    let mut raw = RawParams::default();
-    for (key, v) in &map {
-        if key == VIEW_KEY {
-            continue; // the page's view: see read_view_railway
-        }
-        params::spec(key).map_err(|e| Failure::Input(format!("params file `{shown}`: {e}")))?;
-        let x = v.as_f64().ok_or_else(|| {
-            let e = Error::NotANumber {
-                key: key.clone(),
-                text: v.to_string(),
-            };
-            Failure::Input(format!("params file `{shown}`: {e}"))
-        })?;
-        raw.set(key, x)
-            .map_err(|e| Failure::Input(format!("params file `{shown}`: {e}")))?;
+/// As [`assemble`]; [`Failure::Input`] naming `view.mix` or `view.mode`.
+pub fn assemble_road(args: &ParamArgs, command: &str) -> Result<Params, Failure> {
+    let a = assemble(args)?;
+    if let Some(f) = &a.file {
+        f.refuse_mix(command)?;
+        f.refuse_rail(command)?;
     }
-    Ok(raw)
+    Ok(a.params)
 }
 
-/// The key of a parameter file under which the page keeps its view (mode, railway, display
-/// choices, pins, receivers).
-pub const VIEW_KEY: &str = "view";
+/// The quantity of a command: `--quantity`, else the parameter file's `view.quantity`, else
+/// acceleration.
+fn quantity_of(given: Option<QuantityArg>, file: Option<&ParamsFile>) -> QuantityArg {
+    given
+        .or_else(|| file.and_then(ParamsFile::quantity))
+        .unwrap_or(QuantityArg::Acceleration)
+}
 
-/// The railway of a parameter file's view: `Some` when `view.mode` is `"rail"` (its fields
-/// from `view.railway`, missing ones at their defaults). The rest of the view (quantity,
-/// convention, scale, picked frequency, pins, receivers) is the page's display state and is
-/// not read here: give those as options.
+/// The convention of a command: `--spectrum`, else the parameter file's `view.spectrum`, else
+/// one-sided per Hz.
+fn spectrum_of(given: Option<SpectrumArg>, file: Option<&ParamsFile>) -> SpectrumArg {
+    given
+        .or_else(|| file.and_then(ParamsFile::spectrum))
+        .unwrap_or(SpectrumArg::OneSidedHz)
+}
+
+/// A vehicle mix as given, before it is built on the parameters: its streams and where they
+/// came from (for messages).
+struct MixInput {
+    specs: Vec<StreamSpec>,
+    /// `mix file `PATH`` or `params file `PATH`: view.mix`.
+    source: String,
+}
+
+/// The vehicle mix of a command: `--mix FILE` (`option`), or the parameter file's
+/// `view.mix`, or none. A mix gives each stream its flow, so `--flow` and `--set u0=…`, which
+/// set the one stream's axle spacing, are refused with it.
 ///
 /// # Errors
-/// [`Failure::Input`] naming the file and the bad entry of the view.
-pub fn read_view_railway(path: &Path) -> Result<Option<RailwayConfig>, Failure> {
-    let shown = path.display();
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| Failure::Input(format!("cannot read params file `{shown}`: {e}")))?;
-    let value: Value = serde_json::from_str(&text)
-        .map_err(|e| Failure::Input(format!("params file `{shown}` is not valid JSON: {e}")))?;
-    let bad = |what: String| Failure::Input(format!("params file `{shown}`: {what}"));
-    let Some(view) = value.get(VIEW_KEY) else {
-        return Ok(None);
-    };
-    let Value::Object(view) = view else {
-        return Err(bad(format!(
-            "`view` must be an object, found {}",
-            json_kind(view)
-        )));
-    };
-    match view.get("mode").and_then(Value::as_str) {
-        None | Some("road") => return Ok(None),
-        Some("rail") => {}
-        Some(other) => {
-            return Err(bad(format!(
-                "view.mode = \"{other}\" is not a mode; expected road or rail"
+/// [`Failure::Input`] for both a `--mix` and a view mix, a bad mix file, `--mix` with a file
+/// in railway mode, and `--flow` or `--set u0=…` with a mix.
+fn mix_input(
+    option: Option<&Path>,
+    file: Option<&ParamsFile>,
+    args: &ParamArgs,
+) -> Result<Option<MixInput>, Failure> {
+    let view = file.and_then(|f| f.mix().map(|m| (f, m)));
+    let input = match (option, view) {
+        (Some(path), Some((f, _))) => {
+            return Err(Failure::Input(format!(
+                "--mix `{}` and the params file `{}`'s view.mix both give a vehicle mix: give one (remove `mix` from the file's view, or drop --mix)",
+                path.display(),
+                f.path.display()
             )))
         }
-    }
-    let mut config = RailwayConfig::default();
-    match view.get("railway") {
-        None | Some(Value::Null) => {}
-        Some(Value::Object(fields)) => {
-            for (key, v) in fields {
-                let assignment = match v {
-                    Value::String(t) => format!("{key}={t}"),
-                    other => format!("{key}={other}"),
-                };
-                config
-                    .assign(&assignment)
-                    .map_err(|e| bad(format!("view: {e}")))?;
+        (Some(path), None) => {
+            if let Some(f) = file.filter(|f| f.railway().is_some()) {
+                return Err(f.failure(format!(
+                    "view.mode = \"rail\": --mix `{}` is a mix of road vehicles, not with the file's railway (set the view's mode to \"road\")",
+                    path.display()
+                )));
             }
-            config.validate().map_err(|e| bad(format!("view: {e}")))?;
+            MixInput {
+                specs: read_mix(path)?,
+                source: format!("mix file `{}`", path.display()),
+            }
         }
-        Some(other) => {
-            return Err(bad(format!(
-                "view.railway must be an object, found {}",
-                json_kind(other)
-            )))
-        }
+        (None, Some((f, m))) => MixInput {
+            specs: m.to_vec(),
+            source: format!("params file `{}`: view.mix", f.path.display()),
+        },
+        (None, None) => return Ok(None),
+    };
+    if let Some(flow) = args.flow {
+        return Err(Failure::Input(format!(
+            "--flow {flow} sets the axle spacing of one stream, and the {} is a vehicle mix whose streams have their own flows: give one",
+            input.source
+        )));
     }
-    Ok(Some(config))
+    if sets_key(args, "u0") {
+        return Err(Failure::Input(format!(
+            "--set u0=… sets the axle spacing of one stream, and the {} is a vehicle mix whose streams have their own flows (u0 = v·3600/(flow·axles) each): give one",
+            input.source
+        )));
+    }
+    Ok(Some(input))
 }
 
-fn json_kind(v: &Value) -> &'static str {
-    match v {
-        Value::Null => "null",
-        Value::Bool(_) => "a boolean",
-        Value::Number(_) => "a number",
-        Value::String(_) => "a string",
-        Value::Array(_) => "an array",
-        Value::Object(_) => "an object",
+impl MixInput {
+    /// The mix on `params`.
+    ///
+    /// # Errors
+    /// [`Failure::Input`] naming the source, the stream (counted from 1), the field and the
+    /// engine's reason.
+    fn build(&self, params: &Params) -> Result<Mix, Failure> {
+        Mix::new(params, &self.specs).map_err(|e| {
+            let text = match &e {
+                // The engine's key `streams[i].key` (0-based) as people count: "stream i+1".
+                Error::InvalidOption { key, message } => key
+                    .strip_prefix("streams[")
+                    .and_then(|k| k.split_once(']'))
+                    .and_then(|(i, _)| i.parse::<usize>().ok())
+                    .map_or_else(|| e.to_string(), |i| format!("stream {}: {message}", i + 1)),
+                _ => e.to_string(),
+            };
+            Failure::Input(format!("{}: {text}", self.source))
+        })
     }
+}
+
+/// The validity notes of a mix on `params`: those of the parameters, with the `a < u0` note
+/// about the axles of all the streams together (`1/u0 = Σ 1/u0_i`).
+fn mix_warnings(params: &Params, mix: &Mix) -> Vec<String> {
+    let mut warnings: Vec<String> = params.warnings().iter().map(ToString::to_string).collect();
+    warnings.retain(|w| !w.contains("u0"));
+    let density: f64 = mix
+        .streams()
+        .iter()
+        .map(|s| 1.0 / s.params.values().u0)
+        .sum();
+    let u0 = 1.0 / density;
+    if params.values().a < u0 {
+        warnings.push(format!(
+            "{} (all streams together)",
+            Warning::DistanceBelowSpacing {
+                a: params.values().a,
+                u0: (u0 * 1e3).round() / 1e3
+            }
+        ));
+    }
+    warnings
 }
 
 /// The frequency axis of `psd`: `--freqs`, or the log-spaced axis with defaults filled in.
@@ -979,9 +1080,9 @@ pub fn threads(a: &PsdArgs) -> Result<usize, Failure> {
 
 /// A train or railway model's curve: the PSD at each of `--freqs` (lines and all), or on a
 /// log axis the mean over each cell (so the lines keep their power).
-fn line_curve(model: &Model, a: &PsdArgs) -> Result<Curve, Failure> {
+fn line_curve(model: &Model, a: &PsdArgs, shown: Shown) -> Result<Curve, Failure> {
     let grid = frequency_grid(a)?;
-    let (q, c) = (a.quantity.engine(), a.spectrum.engine());
+    let (q, c) = (shown.quantity.engine(), shown.spectrum.engine());
     Ok(if a.freqs.is_some() {
         let psd = grid.hz().iter().map(|&f| model.psd_at(f, q, c)).collect();
         Curve {
@@ -999,25 +1100,75 @@ fn line_curve(model: &Model, a: &PsdArgs) -> Result<Curve, Failure> {
     })
 }
 
+/// The quantity and convention `psd` computes in (the options, else the file's view).
+#[derive(Debug, Clone, Copy)]
+struct Shown {
+    quantity: QuantityArg,
+    spectrum: SpectrumArg,
+}
+
 fn psd(a: &PsdArgs) -> Result<Output, Failure> {
-    let params = assemble_params(&a.params)?;
+    let Assembled { params, file } = assemble(&a.params)?;
+    let file = file.as_ref();
+    let shown = Shown {
+        quantity: quantity_of(a.quantity, file),
+        spectrum: spectrum_of(a.spectrum, file),
+    };
     let mut warnings: Vec<String> = params.warnings().iter().map(ToString::to_string).collect();
-    if let Some(path) = &a.mix {
-        return mix_psd(a, &params, path, warnings);
+    if let Some(mix) = mix_input(a.mix.as_deref(), file, &a.params)? {
+        // `--mix` itself conflicts with these (clap); a file's view.mix is refused with them.
+        let clash = [
+            (
+                !a.vary.is_empty(),
+                "--vary (the percentile band is of one stream)",
+            ),
+            (a.train.is_some(), "--train"),
+            (a.railway.is_some(), "--railway"),
+            (a.source.source_spectrum.is_some(), "--source-spectrum"),
+            (
+                a.method.is_some(),
+                "--method (a mix is computed in closed form)",
+            ),
+        ];
+        if let Some((_, what)) = clash.iter().find(|(on, _)| *on) {
+            return Err(Failure::Input(format!(
+                "{what}: the {} is a vehicle mix, which psd does not take with this option: give one",
+                mix.source
+            )));
+        }
+        return mix_psd(a, &params, &mix, shown);
     }
     if !a.vary.is_empty() {
-        return vary_psd(a, &params, warnings);
+        return vary_psd(a, &params, file, shown, warnings);
     }
     // `--train` is its own railway; otherwise `--railway`, or the railway of a file's view.
     let rail = if a.train.is_some() {
         None
     } else {
-        railway_choice(&a.params, a.railway.as_ref())?
+        railway_choice(file, a.railway.as_ref())?
     };
-    let (curve, method) = if let Some(config) = rail {
+    if let (Some((_, source)), None) = (&rail, &a.railway) {
+        // The file's railway mode: what the command line asks of the road is refused.
+        let clash = [
+            (
+                a.source.source_spectrum.is_some(),
+                "--source-spectrum (method (ii) is of a source spectrum, not of trains)",
+            ),
+            (
+                a.method.is_some(),
+                "--method (the railway's curve is computed in closed form)",
+            ),
+        ];
+        if let Some((_, what)) = clash.iter().find(|(on, _)| *on) {
+            return Err(Failure::Input(format!(
+                "{what}: not with the railway of the {source} (view.mode = \"rail\"): set the view's mode to \"road\", or drop the option"
+            )));
+        }
+    }
+    let (curve, method) = if let Some((config, source)) = rail {
         let railway = config
             .build(&params)
-            .map_err(|e| Failure::Input(format!("--railway: {e}")))?;
+            .map_err(|e| Failure::Input(format!("{source}: {e}")))?;
         let model = Model::railway(&params, &railway);
         warnings.retain(|w| !w.contains("u0"));
         warnings.push(format!(
@@ -1030,7 +1181,7 @@ fn psd(a: &PsdArgs) -> Result<Output, Failure> {
             config.headway_m(params.values().v),
             config.wheelset_ratio
         ));
-        (line_curve(&model, a)?, "railway".to_owned())
+        (line_curve(&model, a, shown)?, "railway".to_owned())
     } else if let Some(spec) = &a.train {
         let stream = train_stream(spec, a.headway, params.values().w0)?;
         let summary = format!(
@@ -1066,7 +1217,7 @@ fn psd(a: &PsdArgs) -> Result<Output, Failure> {
             }
         };
         warnings.retain(|w| !w.contains("u0"));
-        let curve = line_curve(&model, a)?;
+        let curve = line_curve(&model, a, shown)?;
         let method = if a.track.is_some() {
             "railway"
         } else {
@@ -1075,7 +1226,7 @@ fn psd(a: &PsdArgs) -> Result<Output, Failure> {
         (curve, method.to_owned())
     } else if let Some(path) = &a.source.source_spectrum {
         // Method (ii), eq. (11).
-        let (src, column) = measured::source_spectrum(&a.source, path, a.spectrum.engine())?;
+        let (src, column) = measured::source_spectrum(&a.source, path, shown.spectrum.engine())?;
         let own_axis =
             a.freqs.is_none() && a.fmin.is_none() && a.fmax.is_none() && a.points.is_none();
         let grid = if own_axis {
@@ -1094,8 +1245,8 @@ fn psd(a: &PsdArgs) -> Result<Output, Failure> {
             &hs,
             params.values().a,
             &grid,
-            a.quantity.engine(),
-            a.spectrum.engine(),
+            shown.quantity.engine(),
+            shown.spectrum.engine(),
         )?;
         warnings.retain(|w| !w.contains("u0"));
         warnings.push(format!(
@@ -1111,14 +1262,15 @@ fn psd(a: &PsdArgs) -> Result<Output, Failure> {
     } else {
         let grid = frequency_grid(a)?;
         let model = Model::new(&params);
+        let method = a.method.unwrap_or(MethodArg::ClosedForm);
         let curve = model.curve_parallel(
             &grid,
-            a.quantity.engine(),
-            a.spectrum.engine(),
-            a.method.engine(),
+            shown.quantity.engine(),
+            shown.spectrum.engine(),
+            method.engine(),
             threads(a)?,
         );
-        (curve, value_name(&a.method))
+        (curve, value_name(&method))
     };
     match a.format {
         Format::Csv => Ok(Output {
@@ -1126,7 +1278,7 @@ fn psd(a: &PsdArgs) -> Result<Output, Failure> {
             warnings,
         }),
         Format::Json => Ok(Output {
-            stdout: psd_json(&curve, a, &method, &warnings),
+            stdout: psd_json(&curve, shown, &method, &warnings),
             warnings: Vec::new(),
         }),
     }
@@ -1212,50 +1364,23 @@ fn read_mix(path: &Path) -> Result<Vec<StreamSpec>, Failure> {
     Ok(specs)
 }
 
-/// `psd --mix`: the sum of the streams' PSDs, and each stream's.
+/// `psd --mix` (or a parameter file's `view.mix`): the sum of the streams' PSDs, and each
+/// stream's.
 fn mix_psd(
     a: &PsdArgs,
     params: &Params,
-    path: &Path,
-    mut warnings: Vec<String>,
+    input: &MixInput,
+    shown: Shown,
 ) -> Result<Output, Failure> {
-    let specs = read_mix(path)?;
-    let mix = Mix::new(params, &specs).map_err(|e| {
-        let text = match &e {
-            // The engine's key `streams[i].key` (0-based) as people count: "stream i+1".
-            Error::InvalidOption { key, message } => key
-                .strip_prefix("streams[")
-                .and_then(|k| k.split_once(']'))
-                .and_then(|(i, _)| i.parse::<usize>().ok())
-                .map_or_else(|| e.to_string(), |i| format!("stream {}: {message}", i + 1)),
-            _ => e.to_string(),
-        };
-        Failure::Input(format!("mix file `{}`: {text}", path.display()))
-    })?;
+    let mix = input.build(params)?;
     let grid = frequency_grid(a)?;
     let (total, parts) = mix.curves(
         &grid,
-        a.quantity.engine(),
-        a.spectrum.engine(),
+        shown.quantity.engine(),
+        shown.spectrum.engine(),
         Method::ClosedForm,
     );
-    // The a < u0 note is about the axles of all the streams together: 1/u0 = Σ 1/u0_i.
-    warnings.retain(|w| !w.contains("u0"));
-    let density: f64 = mix
-        .streams()
-        .iter()
-        .map(|s| 1.0 / s.params.values().u0)
-        .sum();
-    let u0 = 1.0 / density;
-    if params.values().a < u0 {
-        warnings.push(format!(
-            "{} (all streams together)",
-            Warning::DistanceBelowSpacing {
-                a: params.values().a,
-                u0: (u0 * 1e3).round() / 1e3
-            }
-        ));
-    }
+    let warnings = mix_warnings(params, &mix);
     let labels: Vec<&str> = mix.streams().iter().map(|s| s.label.as_str()).collect();
     match a.format {
         Format::Csv => {
@@ -1288,7 +1413,7 @@ fn mix_psd(
                     ])
                 })
                 .collect();
-            let mut body = psd_json(&total, a, "mix", &warnings);
+            let mut body = psd_json(&total, shown, "mix", &warnings);
             // The mix adds its streams after the documented fields.
             body.truncate(body.trim_end().len() - 1);
             let _ = write!(body, ",\"streams\":{}}}", Value::Array(streams));
@@ -1302,16 +1427,22 @@ fn mix_psd(
 }
 
 /// `psd --vary`: the percentile band over Latin-hypercube samples.
-fn vary_psd(a: &PsdArgs, params: &Params, warnings: Vec<String>) -> Result<Output, Failure> {
+fn vary_psd(
+    a: &PsdArgs,
+    params: &Params,
+    file: Option<&ParamsFile>,
+    shown: Shown,
+    warnings: Vec<String>,
+) -> Result<Output, Failure> {
     let varies: Vec<Vary> = a
         .vary
         .iter()
         .map(|t| Vary::parse(t).map_err(|e| Failure::Input(format!("--vary: {e}"))))
         .collect::<Result<_, _>>()?;
-    let railway = match railway_choice(&a.params, a.railway.as_ref())? {
-        Some(c) => Some(
+    let railway = match railway_choice(file, a.railway.as_ref())? {
+        Some((c, source)) => Some(
             c.build(params)
-                .map_err(|e| Failure::Input(format!("--railway: {e}")))?,
+                .map_err(|e| Failure::Input(format!("{source}: {e}")))?,
         ),
         None => None,
     };
@@ -1323,8 +1454,8 @@ fn vary_psd(a: &PsdArgs, params: &Params, warnings: Vec<String>) -> Result<Outpu
         a.samples,
         a.seed,
         &grid,
-        a.quantity.engine(),
-        a.spectrum.engine(),
+        shown.quantity.engine(),
+        shown.spectrum.engine(),
         &[],
     )
     .map_err(|e| match e {
@@ -1377,10 +1508,12 @@ fn sensitivity_cmd(a: &SensitivityArgs) -> Result<Output, Failure> {
         params,
         railway,
         warnings,
+        file,
         ..
-    } = a.model.build()?;
+    } = a.model.build_one_stream("`groundvib sensitivity`")?;
+    let quantity = quantity_of(a.quantity, file.as_ref());
     let (lo, hi) = a.band.or((DEFAULT_FMIN_HZ, DEFAULT_FMAX_HZ));
-    let e = elasticities(&params, railway.as_ref(), a.quantity.engine(), lo, hi)
+    let e = elasticities(&params, railway.as_ref(), quantity.engine(), lo, hi)
         .map_err(|e| Failure::Input(format!("--fmin/--fmax: {e}")))?;
     // Written by hand: the keys in the order of the elasticities' magnitude.
     let body: Vec<String> = e
@@ -1393,7 +1526,7 @@ fn sensitivity_cmd(a: &SensitivityArgs) -> Result<Output, Failure> {
             body.join(","),
             Value::from(lo),
             Value::from(hi),
-            value_name(&a.quantity)
+            value_name(&quantity)
         ),
         warnings,
     })
@@ -1419,14 +1552,14 @@ pub fn csv(curve: &Curve) -> String {
     s
 }
 
-fn psd_json(curve: &Curve, a: &PsdArgs, method: &str, warnings: &[String]) -> String {
+fn psd_json(curve: &Curve, shown: Shown, method: &str, warnings: &[String]) -> String {
     // Written field by field to keep the documented key order (serde_json's map is sorted).
     let fields = [
         ("frequency_hz", Value::from(curve.frequency_hz.clone())),
         ("psd", Value::from(curve.psd.clone())),
         ("unit", Value::from(curve.unit.clone())),
-        ("quantity", Value::from(value_name(&a.quantity))),
-        ("spectrum", Value::from(value_name(&a.spectrum))),
+        ("quantity", Value::from(value_name(&shown.quantity))),
+        ("spectrum", Value::from(value_name(&shown.spectrum))),
         ("method", Value::from(method)),
         ("warnings", Value::from(warnings.to_vec())),
     ];
@@ -1482,14 +1615,19 @@ fn presets_cmd() -> Result<Output, Failure> {
 fn stats_cmd(a: &StatsArgs) -> Result<Output, Failure> {
     let Built {
         model,
+        mix,
+        file,
         mut warnings,
         ..
-    } = a.model.build()?;
+    } = a.model.build(a.mix.as_deref())?;
     let (lo, hi) = a.band.or((DEFAULT_FMIN_HZ, DEFAULT_FMAX_HZ));
-    let q = a.quantity.engine();
-    let moments = model
-        .moments(q, lo, hi)
-        .map_err(|e| Failure::Input(format!("--fmin/--fmax: {e}")))?;
+    let q = quantity_of(a.quantity, file.as_ref()).engine();
+    // A mix: the total's moments, the sums of its streams' (as the page's time statistics).
+    let moments = match &mix {
+        Some(m) => m.moments(q, lo, hi),
+        None => model.moments(q, lo, hi),
+    }
+    .map_err(|e| Failure::Input(format!("--fmin/--fmax: {e}")))?;
     let s = TimeStats::new(&moments, a.duration).map_err(|e| match e {
         Error::InvalidOption { message, .. } => Failure::Input(format!("--duration: {message}")),
         e => Failure::Input(format!("--fmin/--fmax: {e}")),
@@ -1557,21 +1695,26 @@ fn stats_cmd(a: &StatsArgs) -> Result<Output, Failure> {
 const ASSESS_BAND_HZ: (f64, f64) = (1.0, 80.0);
 
 /// The railway of a command: `--railway`, else the railway of a parameter file's view
-/// (`"view": {"mode": "rail", "railway": {...}}`, as the page writes it), else none.
+/// (`"view": {"mode": "rail", "railway": {...}}`, as the page writes it), else none; with the
+/// name of where it came from, for messages.
 ///
 /// # Errors
-/// [`Failure::Input`] naming the option or the file and the bad field.
+/// [`Failure::Input`] naming the option and the bad field.
 fn railway_choice(
-    params: &ParamArgs,
+    file: Option<&ParamsFile>,
     railway: Option<&String>,
-) -> Result<Option<RailwayConfig>, Failure> {
+) -> Result<Option<(RailwayConfig, String)>, Failure> {
     if let Some(settings) = railway {
-        return railway_config(settings).map(Some);
+        return Ok(Some((railway_config(settings)?, "--railway".to_owned())));
     }
-    match &params.params {
-        Some(path) => read_view_railway(path),
-        None => Ok(None),
-    }
+    Ok(file.and_then(|f| {
+        f.railway().map(|c| {
+            (
+                c,
+                format!("params file `{}`: view.railway", f.path.display()),
+            )
+        })
+    }))
 }
 
 /// The model of a parameter set, road or railway, with the validity notes that apply.
@@ -1607,19 +1750,30 @@ fn criterion(id: &str) -> Result<&'static Criterion, Failure> {
 /// `groundvib bands`: the one-third-octave velocity table and the criteria's verdicts.
 fn bands_cmd(a: &BandsArgs) -> Result<Output, Failure> {
     let Built {
-        model, warnings, ..
-    } = a.model.build()?;
+        model,
+        mix,
+        warnings,
+        ..
+    } = a.model.build(a.mix.as_deref())?;
     let criteria: Vec<&Criterion> = a
         .criterion
         .iter()
         .map(|id| criterion(id))
         .collect::<Result<_, _>>()?;
     let (lo, hi) = a.band.or(ASSESS_BAND_HZ);
-    let bands = model_band_rms(&model, Quantity::Velocity, lo, hi)
-        .map_err(|e| Failure::Input(format!("--fmin/--fmax: {e}")))?;
-    let overall = model
-        .band_rms(Quantity::Velocity, lo, hi)
-        .map_err(|e| Failure::Input(format!("--fmin/--fmax: {e}")))?;
+    // A mix: the total's bands and overall level, from its independent streams' mean squares.
+    let (bands, overall) = match &mix {
+        Some(m) => (
+            m.third_octave_rms(Quantity::Velocity, lo, hi),
+            m.band_rms(Quantity::Velocity, lo, hi),
+        ),
+        None => (
+            model_band_rms(&model, Quantity::Velocity, lo, hi),
+            model.band_rms(Quantity::Velocity, lo, hi),
+        ),
+    };
+    let band_error = |e: Error| Failure::Input(format!("--fmin/--fmax: {e}"));
+    let (bands, overall) = (bands.map_err(band_error)?, overall.map_err(band_error)?);
     let verdicts: Vec<(&Criterion, Margin)> = criteria
         .iter()
         .map(|c| (*c, criterion_margin(c, &bands, overall)))
@@ -1700,27 +1854,53 @@ fn bands_cmd(a: &BandsArgs) -> Result<Output, Failure> {
 /// `groundvib simulate`: the averaged periodogram of simulated realisations against the
 /// model, at the resolved frequencies in `[--fmin, --fmax]`.
 fn simulate_cmd(a: &SimulateArgs) -> Result<Output, Failure> {
-    let params = assemble_params(&a.params)?;
-    let sim = Simulation::new(&params, a.length, a.fmax).map_err(|e| match e {
+    let Assembled { params, file } = assemble(&a.params)?;
+    let file = file.as_ref();
+    if let Some(f) = file {
+        f.refuse_mix("`groundvib simulate` (the simulation is of one traffic stream)")?;
+        f.refuse_rail("`groundvib simulate`")?;
+    }
+    // Each setting: the option, else the file's view.simulation, else the default; a bad
+    // value is named by where it came from.
+    let sim_view = file.and_then(ParamsFile::simulation).unwrap_or_default();
+    let setting = |given: Option<f64>, view: Option<f64>, option: &str, field: &str, default| match (
+        given, view,
+    ) {
+        (Some(x), _) => (x, option.to_owned()),
+        (None, Some(x)) => (x, in_file(file, field)),
+        (None, None) => (default, option.to_owned()),
+    };
+    let (length, length_name) =
+        setting(a.length, sim_view.length_m, "--length", "length_m", 4096.0);
+    let (fmax, fmax_name) = setting(a.fmax, sim_view.f_max_hz, "--fmax", "f_max_hz", 30.0);
+    let (realisations, realisations_name) = match (a.realisations, sim_view.realisations) {
+        (Some(n), _) => (n, "--realisations".to_owned()),
+        (None, Some(n)) => (n, in_file(file, "realisations")),
+        (None, None) => (64, "--realisations".to_owned()),
+    };
+    let sim = Simulation::new(&params, length, fmax).map_err(|e| match e {
         Error::InvalidOption { key, message } if key == "length_m" => {
-            Failure::Input(format!("--length: {message}"))
+            Failure::Input(format!("{length_name}: {message}"))
         }
-        Error::InvalidOption { message, .. } => Failure::Input(format!("--fmax: {message}")),
+        Error::InvalidOption { message, .. } => Failure::Input(format!("{fmax_name}: {message}")),
         e => Failure::from(e),
     })?;
-    let seeds: Vec<u64> = (0..a.realisations as u64)
+    let seeds: Vec<u64> = (0..realisations as u64)
         .map(|i| realisation_seed(a.seed, i))
         .collect();
     let runs = sim
         .run(&seeds, |_| true)
         .map_err(|e| match e {
             Error::InvalidOption { message, .. } => {
-                Failure::Input(format!("--realisations: {message}"))
+                Failure::Input(format!("{realisations_name}: {message}"))
             }
             e => Failure::from(e),
         })?
         .unwrap_or_default();
-    let (q, c) = (a.quantity.engine(), a.spectrum.engine());
+    let (q, c) = (
+        quantity_of(a.quantity, file).engine(),
+        spectrum_of(a.spectrum, file).engine(),
+    );
     let f = sim.frequencies_hz();
     let theory = sim.theory(q, c);
     let mut avg = vec![0.0; f.len()];
@@ -1736,8 +1916,7 @@ fn simulate_cmd(a: &SimulateArgs) -> Result<Output, Failure> {
         .map(|i| f[i])
         .ok_or_else(|| {
             Failure::Input(format!(
-                "no frequency up to --fmax {} Hz is resolved on a {} m ring (the Rayleigh peaks need D ω² L / 2 v_R >= 2π): lengthen the ring with --length",
-                a.fmax, a.length
+                "no frequency up to --fmax {fmax} Hz is resolved on a {length} m ring (the Rayleigh peaks need D ω² L / 2 v_R >= 2π): lengthen the ring with --length"
             ))
         })?;
     let fmin = a.fmin.unwrap_or(lowest);
@@ -1747,7 +1926,7 @@ fn simulate_cmd(a: &SimulateArgs) -> Result<Output, Failure> {
     let mut warnings: Vec<String> = params.warnings().iter().map(ToString::to_string).collect();
     warnings.push(format!(
         "simulated on a {} m ring: frequencies every {} Hz; the ring's periodic images are damped out (α L >= 2π) from {} Hz, and only those frequencies are given",
-        a.length,
+        length,
         groundvib_engine::format::sig4(1.0 / sim.period_s()),
         groundvib_engine::format::sig4(lowest)
     ));
@@ -1778,7 +1957,7 @@ fn simulate_cmd(a: &SimulateArgs) -> Result<Output, Failure> {
                 ("theory", pick(&theory)),
                 ("band_95", Value::from(vec![lo, hi])),
                 ("realisations", Value::from(runs.len())),
-                ("length_m", Value::from(a.length)),
+                ("length_m", Value::from(length)),
                 ("unit", Value::from(unit)),
                 ("warnings", Value::from(warnings)),
             ]);
@@ -1790,6 +1969,13 @@ fn simulate_cmd(a: &SimulateArgs) -> Result<Output, Failure> {
     }
 }
 
+/// The name of the view's simulation setting `field` in messages: `params file `PATH`:
+/// view.simulation.FIELD`.
+fn in_file(file: Option<&ParamsFile>, field: &str) -> String {
+    let path = file.map_or_else(String::new, |f| f.path.display().to_string());
+    format!("params file `{path}`: view.simulation.{field}")
+}
+
 /// The criteria a report assesses when none are named: the page's defaults.
 const REPORT_CRITERIA: [&str; 2] = ["iso-perception", "fta-cat1"];
 
@@ -1799,8 +1985,9 @@ fn report_cmd(a: &ReportArgs) -> Result<Output, Failure> {
         params,
         config,
         model,
+        mix,
         ..
-    } = a.model.build()?;
+    } = a.model.build(a.mix.as_deref())?;
     let ids: Vec<&str> = if a.criterion.is_empty() {
         REPORT_CRITERIA.to_vec()
     } else {
@@ -1811,14 +1998,18 @@ fn report_cmd(a: &ReportArgs) -> Result<Output, Failure> {
         .map(|id| criterion(id))
         .collect::<Result<_, _>>()?;
     let band = a.band.or(ASSESS_BAND_HZ);
-    let report = Report::build(
-        &model,
-        &params,
-        config.as_ref(),
-        &criteria,
-        band,
-        a.duration,
-    )
+    // A mix: the report of its total (as the page's summary).
+    let report = match &mix {
+        Some(m) => Report::build_mix(m, &params, &criteria, band, a.duration),
+        None => Report::build(
+            &model,
+            &params,
+            config.as_ref(),
+            &criteria,
+            band,
+            a.duration,
+        ),
+    }
     .map_err(|e| match e {
         Error::InvalidOption { message, .. } => Failure::Input(format!("--duration: {message}")),
         e => Failure::Input(format!("--fmin/--fmax: {e}")),
@@ -1844,8 +2035,13 @@ fn json_number(x: f64) -> Value {
 /// `groundvib solve`: where the criterion is just met.
 fn solve_cmd(a: &SolveArgs) -> Result<Output, Failure> {
     let Built {
-        params, railway, ..
-    } = a.model.build()?;
+        params,
+        railway,
+        file,
+        ..
+    } = a
+        .model
+        .build_one_stream("`groundvib solve` (the solver varies one traffic stream)")?;
     let c = criterion(&a.criterion)?;
     let (variable, name, default) = match a.solve_for {
         SolveFor::V => (Variable::Speed, "v", (2.0, 80.0)),
@@ -1858,7 +2054,7 @@ fn solve_cmd(a: &SolveArgs) -> Result<Output, Failure> {
             }
             (
                 Variable::Flow {
-                    axles: a.model.params.axles,
+                    axles: axles_per_vehicle(&a.model.params, file.as_ref()),
                 },
                 "flow",
                 (1.0, 20_000.0),
@@ -1923,7 +2119,10 @@ fn defaults() -> Result<Output, Failure> {
 }
 
 fn modes(a: &ParamArgs) -> Result<Output, Failure> {
-    let params = assemble_params(a)?;
+    let Assembled { params, file } = assemble(a)?;
+    if let Some(f) = &file {
+        f.refuse_mix("`groundvib modes` (the modes are of the one vehicle of the parameters)")?;
+    }
     let model = Model::new(&params);
     let m = model.modes();
     let damped: Vec<Value> = m
@@ -1951,7 +2150,12 @@ fn modes(a: &ParamArgs) -> Result<Output, Failure> {
 const MAX_SYNTH_SAMPLES: f64 = 16_777_216.0;
 
 fn synth(a: &SynthArgs) -> Result<Output, Failure> {
-    let params = assemble_params(&a.params)?;
+    let Assembled { params, file } = assemble(&a.params)?;
+    if let Some(f) = &file {
+        f.refuse_mix("`groundvib synth` (the record is of one traffic stream)")?;
+        f.refuse_rail("`groundvib synth`")?;
+    }
+    let quantity_arg = quantity_of(a.quantity, file.as_ref());
     if !(a.sample_rate.is_finite() && a.sample_rate >= 1.0 && a.sample_rate <= 2.0 * F_MAX_HZ) {
         return Err(Failure::Input(format!(
             "--sample-rate {}: expected 1 ..= {} Hz",
@@ -1970,7 +2174,7 @@ fn synth(a: &SynthArgs) -> Result<Output, Failure> {
     let fmax = (a.sample_rate / 2.0).min(F_MAX_HZ);
     let fmin = (a.sample_rate / n as f64).max(F_MIN_HZ).min(fmax / 2.0);
     let grid = FrequencyGrid::log_spaced(fmin, fmax, 400)?;
-    let quantity = a.quantity.engine();
+    let quantity = quantity_arg.engine();
     let curve =
         Model::new(&params).curve(&grid, quantity, Convention::OneSidedHz, Method::ClosedForm);
     let record = synthesis::from_curve(&curve, a.sample_rate, n, a.seed)?;
@@ -1984,12 +2188,12 @@ fn synth(a: &SynthArgs) -> Result<Output, Failure> {
                 a.seed,
                 a.sample_rate,
                 n,
-                value_name(&a.quantity)
+                value_name(&quantity_arg)
             );
             let _ = writeln!(
                 s,
                 "time_s,{} [{}]",
-                value_name(&a.quantity),
+                value_name(&quantity_arg),
                 quantity.unit()
             );
             for (i, x) in record.samples().iter().enumerate() {

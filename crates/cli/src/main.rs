@@ -20,6 +20,7 @@
 
 mod cli;
 mod measured;
+mod params_file;
 
 use std::io::{self, Write};
 use std::process::ExitCode;

@@ -19,7 +19,7 @@ use groundvib_engine::table::{SpectrumTable, Table, TableReader, TimeSeries};
 use groundvib_engine::Convention;
 use serde_json::Value;
 
-use crate::cli::{assemble_params, Failure, Output, ParamArgs, QuantityArg, SpectrumArg};
+use crate::cli::{assemble_road, Failure, Output, ParamArgs, QuantityArg, SpectrumArg};
 
 /// Read size of one chunk, bytes.
 const CHUNK: usize = 1 << 20;
@@ -437,7 +437,7 @@ pub struct FitArgs {
 /// # Errors
 /// [`Failure::Input`] for a bad file, distance, option or an impossible fit.
 pub fn fit_cmd(a: &FitArgs) -> Result<Output, Failure> {
-    let base = assemble_params(&a.params)?;
+    let base = assemble_road(&a.params, "`groundvib fit`")?;
     if a.bins == 0 {
         return Err(Failure::Input("--bins 0: expected at least 1".into()));
     }

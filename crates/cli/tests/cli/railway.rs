@@ -245,12 +245,13 @@ fn bad_railway_fields_are_named_with_their_range() {
 #[test]
 fn a_parameter_file_with_the_page_s_view_keeps_its_railway() {
     // The page's JSON: the parameters at the top level, its view under "view". The CLI reads
-    // the mode and the railway from the view, and leaves the display choices to its options.
+    // the mode, the railway and the quantity from the view; the display choices (scale,
+    // picked frequency, pins, receivers) are checked and not used.
     let file = crate::common::TempFile::new(
         "view.json",
         r#"{"v": 25, "a": 40,
             "view": {"mode": "rail", "railway": {"track": "german-high", "trains_per_hour": 12},
-                     "quantity": "velocity", "scale": "db", "pick_hz": 12, "pins": [], "receivers": [60]}}"#,
+                     "quantity": "velocity", "scale": "db", "picked_hz": 12, "pins": [], "receivers": [60]}}"#,
     );
     let freqs = ["--freqs", "2,5,13"];
     let (_, from_file) = psd_json(&[&freqs[..], &["--params", file.path()]].concat());
@@ -264,6 +265,8 @@ fn a_parameter_file_with_the_page_s_view_keeps_its_railway() {
                 "a=40",
                 "--railway",
                 "track=german-high,trains_per_hour=12",
+                "--quantity",
+                "velocity",
             ],
         ]
         .concat(),
@@ -271,8 +274,21 @@ fn a_parameter_file_with_the_page_s_view_keeps_its_railway() {
     assert_eq!(from_file, by_option);
     // --railway on the command line wins over the file's.
     let (_, override_) = psd_json(&[&freqs[..], &["--params", file.path(), "--railway"]].concat());
-    let (_, plain) =
-        psd_json(&[&freqs[..], &["--set", "v=25", "--set", "a=40", "--railway"]].concat());
+    let (_, plain) = psd_json(
+        &[
+            &freqs[..],
+            &[
+                "--set",
+                "v=25",
+                "--set",
+                "a=40",
+                "--railway",
+                "--quantity",
+                "velocity",
+            ],
+        ]
+        .concat(),
+    );
     assert_eq!(override_, plain);
     // A road view is the road.
     let road = crate::common::TempFile::new("road.json", r#"{"v": 25, "view": {"mode": "road"}}"#);
