@@ -3,11 +3,14 @@
 // streams computed alone (each as the plain curve of its vehicle and axle spacing, in another
 // tab) to 1e-9; the CSV says what is plotted; the link carries the mix and reads it back; a bad
 // flow is refused naming the stream and the field and changes nothing; removing every stream
-// gives back exactly the plain curve.
+// gives back exactly the plain curve. The round trip (issue 25): the page's JSON export with a
+// mix, read by the CLI (`psd`, `bands`, `stats`, `report --params FILE`), gives the page's
+// plotted curve, its summary's bands and verdicts and its time statistics to 1e-9.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { readFile } from "node:fs/promises";
-import { axeViolations, commit, openPage, screenshot, settle } from "./helpers.mjs";
+import { readFile, stat, writeFile } from "node:fs/promises";
+import { execFileSync } from "node:child_process";
+import { OUT, ROOT, axeViolations, commit, openPage, screenshot, settle } from "./helpers.mjs";
 
 let session, page;
 /** The plain curve before any mix. */
@@ -177,4 +180,135 @@ test("axe-core audit with a mix of two streams (one with a bad entry) and a band
   } finally {
     await audit.close();
   }
+});
+
+/** The CLI binary, if it has been built (release first). */
+async function cli() {
+  const targets = [`${ROOT}target`, process.env.CARGO_TARGET_DIR].filter(Boolean);
+  for (const bin of targets.flatMap((t) => [`${t}/release/groundvib`, `${t}/debug/groundvib`])) {
+    if (await stat(bin).catch(() => null)) return bin;
+  }
+  return null;
+}
+
+/** The CLI's JSON output for `args`. */
+const runCli = (bin, args) => JSON.parse(execFileSync(bin, args, { stdio: ["ignore", "pipe", "pipe"] }).toString());
+
+/** The largest relative difference |a/b − 1| over two lists of numbers (0 where both are 0). */
+function worstRel(a, b) {
+  assert.equal(a.length, b.length, "same length");
+  let worst = 0;
+  for (let i = 0; i < a.length; i++) {
+    if (a[i] === b[i]) continue;
+    worst = Math.max(worst, Math.abs(a[i] / b[i] - 1));
+  }
+  return worst;
+}
+
+test("mix: the JSON export read by the CLI gives the page's curve, bands, verdicts and time statistics to 1e-9", async () => {
+  const bin = await cli();
+  if (!bin) {
+    console.log("groundvib CLI not built: the round trip of the JSON export is skipped");
+    return;
+  }
+  const p = await session.open("");
+  await settle(p);
+  // a state away from the defaults: v = 25 m/s, a = 25 m, velocity plotted, a mix of two streams
+  await commit(p, "#v-number", "25");
+  await commit(p, "#a-number", "25");
+  await p.selectOption("#quantity", "velocity");
+  await settle(p);
+  await p.click("#mix-add");
+  await settle(p);
+  await p.click("#mix-add");
+  await settle(p);
+  await p.selectOption("#mix-preset-0", "car");
+  await p.selectOption("#mix-preset-1", "truck");
+  await commit(p, "#mix-flow_per_hour-0", "1200");
+  await commit(p, "#mix-axles-0", "2");
+  await commit(p, "#mix-flow_per_hour-1", "150");
+  await commit(p, "#mix-axles-1", "5");
+  await settle(p);
+  const ids = ["iso-perception", "fta-cat1", "vc-a"];
+  const page = await p.evaluate(async (ids) => ({
+    curve: window.groundvibExplorer.curve(),
+    stats: await window.groundvibPage.timeStats(60),
+    report: await window.groundvibPage.report(ids, 60),
+  }), ids);
+  assert.equal(page.curve.unit, "(m/s)^2/Hz");
+  const [d] = await Promise.all([p.waitForEvent("download"), p.click("#export-json")]);
+  const bytes = await readFile(await d.path());
+  const file = `${OUT}/mix-export-${process.env.GROUNDVIB_E2E_VIEWPORT || "desktop"}.json`;
+  await writeFile(file, bytes);
+  const exported = JSON.parse(bytes.toString("utf8"));
+  assert.deepEqual(exported.view.mix, [
+    { preset: "car", flow_per_hour: 1200, axles: 2 },
+    { preset: "truck", flow_per_hour: 150, axles: 5 },
+  ]);
+  assert.equal(exported.view.quantity, "velocity");
+
+  // psd: the plotted curve (the total of the streams), in the view's quantity
+  const psd = runCli(bin, ["psd", "--params", file, "--format", "json"]);
+  assert.equal(psd.method, "mix");
+  assert.equal(psd.quantity, "velocity");
+  assert.equal(worstRel(psd.frequency_hz, page.curve.frequency_hz), 0, "the same axis");
+  const wPsd = worstRel(psd.psd, page.curve.psd);
+  assert.ok(wPsd <= 1e-9, `psd --params vs the plotted curve: worst relative difference ${wPsd}`);
+  // the mix is not dropped: one stream of the file's own vehicle is another curve
+  const one = runCli(bin, ["psd", "--set", "v=25", "--set", "a=25", "--quantity", "velocity", "--format", "json"]);
+  assert.ok(worstRel(one.psd, page.curve.psd) > 0.5, "one stream differs from the mix");
+
+  // stats: the page's time statistics (the plotted quantity over the plotted band)
+  const st = runCli(bin, ["stats", "--params", file, "--duration", "60"]);
+  const keys = ["rms", "zero_upcrossing_rate_hz", "maxima_rate_hz", "irregularity_factor", "bandwidth_vanmarcke", "expected_max", "expected_max_sd", "peak_factor"];
+  const wStats = worstRel(
+    [...keys.map((k) => st[k]), st.m0, st.m1, st.m2, st.m4],
+    [...keys.map((k) => page.stats[k]), page.stats.moments.m0, page.stats.moments.m1, page.stats.moments.m2, page.stats.moments.m4],
+  );
+  assert.ok(wStats <= 1e-9, `stats --params vs the page's time statistics: worst relative difference ${wStats}`);
+  assert.deepEqual(page.stats.band_hz, [0.5, 100]);
+
+  // bands: the summary's one-third-octave bands and verdicts (the engine's quadrature of the
+  // total, over the plotted band)
+  const band = ["--fmin", "0.5", "--fmax", "100"];
+  const crit = ids.flatMap((c) => ["--criterion", c]);
+  const bands = runCli(bin, ["bands", "--params", file, ...band, ...crit]);
+  assert.deepEqual(bands.bands.map((b) => b.center_hz), page.report.bands.map((b) => b.center_hz));
+  const wBands = worstRel(bands.bands.map((b) => b.rms), page.report.bands.map((b) => b.rms));
+  assert.ok(wBands <= 1e-9, `bands --params vs the page's bands: worst relative difference ${wBands}`);
+  const wCrit = worstRel(bands.criteria.map((c) => c.margin_db), page.report.criteria.map((c) => c.margin_db));
+  assert.ok(wCrit <= 1e-9, `the verdicts' margins: worst relative difference ${wCrit}`);
+
+  // report: the page's summary
+  const rep = runCli(bin, ["report", "--params", file, ...band, ...crit, "--duration", "60", "--format", "json"]);
+  const num = (r) => [
+    r.overall.velocity_rms,
+    r.overall.vdb,
+    ...r.bands.map((b) => b.rms),
+    ...r.criteria.map((c) => c.margin_db),
+    ...keys.map((k) => r.time_statistics[k]),
+    ...r.parameters.map((x) => x.value),
+  ];
+  const wRep = worstRel(num(rep), num(page.report));
+  assert.ok(wRep <= 1e-9, `report --params vs the page's summary: worst relative difference ${wRep}`);
+  assert.deepEqual(rep.caveats, page.report.caveats, "the same caveats (the mix named)");
+  console.log(`round trip of the export: psd ${wPsd}, stats ${wStats}, bands ${wBands}, verdicts ${wCrit}, report ${wRep} (worst relative differences)`);
+
+  // the bands panel's table is of the plotted curve (its 512 points), shown to 4 digits: it
+  // agrees with the CLI's quadrature to the curve's resolution
+  await p.click("#bands > summary");
+  await settle(p);
+  await p.waitForFunction(() => document.querySelectorAll("#band-table tbody tr").length > 0, null, { timeout: 20000 });
+  const table = await p.$$eval("#band-table tbody tr", (trs) =>
+    trs.map((tr) => ({ f: Number(tr.querySelector("th").textContent), v: Number(tr.querySelector("td[data-key=velocity_rms]").textContent) })),
+  );
+  let worstTable = 0;
+  for (const row of table) {
+    const b = bands.bands.find((x) => x.center_hz === row.f);
+    assert.ok(b, `the CLI has the ${row.f} Hz band`);
+    worstTable = Math.max(worstTable, Math.abs(row.v / b.rms - 1));
+  }
+  console.log(`the bands panel's table vs bands --params: worst relative difference ${worstTable}`);
+  assert.ok(worstTable < 0.05, `the bands panel vs bands --params: ${worstTable}`);
+  await p.close();
 });

@@ -254,6 +254,10 @@ pub struct SolveArgs {
     /// Upper end of the bracket [default: v 80 m/s, a 1000 m, flow 20 000 per hour].
     #[arg(long, value_name = "Y", allow_negative_numbers = true)]
     pub hi: Option<f64>,
+    /// Not taken yet: the solver varies one traffic stream (accepted only to be refused by
+    /// name, like a parameter file's `view.mix`).
+    #[arg(long, value_name = "FILE.json", hide = true)]
+    pub mix: Option<PathBuf>,
     /// The band of the assessment [default: 1 to 80 Hz, the criteria's range].
     #[command(flatten)]
     pub band: BandArgs,
@@ -407,8 +411,8 @@ impl ModelArgs {
         let choice = railway_choice(file.as_ref(), self.railway.as_ref())?;
         if let (Some(m), Some(_)) = (&mix_in, &choice) {
             return Err(Failure::Input(format!(
-                "--railway: the {} is a mix of road vehicles, not with a railway: give one",
-                m.source
+                "--railway: {} is a mix of road vehicles, not with a railway: give one",
+                m.named
             )));
         }
         let (config, railway) = match choice {
@@ -915,8 +919,10 @@ fn spectrum_of(given: Option<SpectrumArg>, file: Option<&ParamsFile>) -> Spectru
 /// came from (for messages).
 struct MixInput {
     specs: Vec<StreamSpec>,
-    /// `mix file `PATH`` or `params file `PATH`: view.mix`.
+    /// `mix file `PATH`` or `params file `PATH`: view.mix` (the prefix of its errors).
     source: String,
+    /// The mix in a sentence: `the mix file `PATH`` or `the params file `PATH`'s view.mix`.
+    named: String,
 }
 
 /// The vehicle mix of a command: `--mix FILE` (`option`), or the parameter file's
@@ -950,24 +956,26 @@ fn mix_input(
             MixInput {
                 specs: read_mix(path)?,
                 source: format!("mix file `{}`", path.display()),
+                named: format!("the mix file `{}`", path.display()),
             }
         }
         (None, Some((f, m))) => MixInput {
             specs: m.to_vec(),
             source: format!("params file `{}`: view.mix", f.path.display()),
+            named: format!("the params file `{}`'s view.mix", f.path.display()),
         },
         (None, None) => return Ok(None),
     };
     if let Some(flow) = args.flow {
         return Err(Failure::Input(format!(
-            "--flow {flow} sets the axle spacing of one stream, and the {} is a vehicle mix whose streams have their own flows: give one",
-            input.source
+            "--flow {flow} sets the axle spacing of one stream, and {} is a vehicle mix whose streams have their own flows: give one",
+            input.named
         )));
     }
     if sets_key(args, "u0") {
         return Err(Failure::Input(format!(
-            "--set u0=… sets the axle spacing of one stream, and the {} is a vehicle mix whose streams have their own flows (u0 = v·3600/(flow·axles) each): give one",
-            input.source
+            "--set u0=… sets the axle spacing of one stream, and {} is a vehicle mix whose streams have their own flows (u0 = v·3600/(flow·axles) each): give one",
+            input.named
         )));
     }
     Ok(Some(input))
@@ -1132,8 +1140,8 @@ fn psd(a: &PsdArgs) -> Result<Output, Failure> {
         ];
         if let Some((_, what)) = clash.iter().find(|(on, _)| *on) {
             return Err(Failure::Input(format!(
-                "{what}: the {} is a vehicle mix, which psd does not take with this option: give one",
-                mix.source
+                "{what}: {} is a vehicle mix, which psd does not take with this option: give one",
+                mix.named
             )));
         }
         return mix_psd(a, &params, &mix, shown);
@@ -2034,6 +2042,12 @@ fn json_number(x: f64) -> Value {
 
 /// `groundvib solve`: where the criterion is just met.
 fn solve_cmd(a: &SolveArgs) -> Result<Output, Failure> {
+    if let Some(path) = &a.mix {
+        return Err(Failure::Input(format!(
+            "--mix `{}`: `groundvib solve` does not take a vehicle mix yet (the solver varies one traffic stream): solve for one stream, or assess the mix with bands or report",
+            path.display()
+        )));
+    }
     let Built {
         params,
         railway,

@@ -591,7 +591,7 @@ fn mix(v: &Value) -> Result<Option<Vec<StreamSpec>>, String> {
         .collect();
     let mut specs = Vec::with_capacity(list.len());
     for (i, s) in list.iter().enumerate() {
-        let what = format!("view.mix stream {}", i + 1);
+        let what = format!("view.mix: stream {}", i + 1);
         let s = s.as_object().ok_or_else(|| {
             format!(
                 "{what} must be an object {{preset, flow_per_hour, axles}}, found {}",

@@ -11,6 +11,7 @@ mod criteria;
 mod defaults;
 mod measured;
 mod modes;
+mod page_file;
 mod process;
 mod psd;
 mod railway;
