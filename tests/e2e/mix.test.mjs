@@ -251,7 +251,9 @@ test("mix: the JSON export read by the CLI gives the page's curve, bands, verdic
   const psd = runCli(bin, ["psd", "--params", file, "--format", "json"]);
   assert.equal(psd.method, "mix");
   assert.equal(psd.quantity, "velocity");
-  assert.equal(worstRel(psd.frequency_hz, page.curve.frequency_hz), 0, "the same axis");
+  // the same log-spaced axis (the browser's and the native libm may differ in the last bit)
+  const wAxis = worstRel(psd.frequency_hz, page.curve.frequency_hz);
+  assert.ok(wAxis <= 1e-14, `the same axis: worst relative difference ${wAxis}`);
   const wPsd = worstRel(psd.psd, page.curve.psd);
   assert.ok(wPsd <= 1e-9, `psd --params vs the plotted curve: worst relative difference ${wPsd}`);
   // the mix is not dropped: one stream of the file's own vehicle is another curve
@@ -309,6 +311,6 @@ test("mix: the JSON export read by the CLI gives the page's curve, bands, verdic
     worstTable = Math.max(worstTable, Math.abs(row.v / b.rms - 1));
   }
   console.log(`the bands panel's table vs bands --params: worst relative difference ${worstTable}`);
-  assert.ok(worstTable < 0.05, `the bands panel vs bands --params: ${worstTable}`);
+  assert.ok(worstTable < 0.01, `the bands panel vs bands --params: ${worstTable}`);
   await p.close();
 });
