@@ -12,6 +12,8 @@
 
 #![forbid(unsafe_code)]
 
+#[cfg(test)]
+mod calls;
 pub mod canvas;
 pub mod convert;
 pub mod drawn;
@@ -21,6 +23,7 @@ pub mod mix;
 pub mod options;
 pub mod overlay;
 pub mod plot;
+pub mod record;
 pub mod small;
 pub mod stage;
 

@@ -259,6 +259,25 @@ pub fn draw(
     band: Option<&Band>,
     o: &Options,
 ) -> Result<Frame, String> {
+    let s = chart(curve, main_label, extra, band, o)?;
+    let p = small::draw(canvas, &s)?;
+    Ok(Frame {
+        x_px: (p.plot.x0, p.plot.x1),
+        y_px: (p.plot.y0, p.plot.y1),
+        f_range: s.x_range,
+        y_range: (p.y.lo, p.y.hi),
+        db: o.db,
+    })
+}
+
+/// The chart [`draw`] draws.
+pub fn chart(
+    curve: &Curve,
+    main_label: &str,
+    extra: &[Series],
+    band: Option<&Band>,
+    o: &Options,
+) -> Result<Small, String> {
     let n = curve.frequency_hz.len();
     if n < 2 {
         return Err("a curve needs at least two frequencies".into());
@@ -363,14 +382,7 @@ pub fn draw(
             .map(|(f, v)| (*f, map(*v)))
             .collect(),
     });
-    let p = small::draw(canvas, &s)?;
-    Ok(Frame {
-        x_px: (p.plot.x0, p.plot.x1),
-        y_px: (p.plot.y0, p.plot.y1),
-        f_range,
-        y_range: (p.y.lo, p.y.hi),
-        db: o.db,
-    })
+    Ok(s)
 }
 
 /// The `(frequency, psd)` points of a curve where the PSD is positive (drawable on log axes).

@@ -1581,14 +1581,20 @@ pub fn draw(canvas: &impl Surface, s: &Small) -> Result<Plan, String> {
 
 /// Draw `s` on a drawing area (e.g. one strip of a canvas; not presented): the layout drawn,
 /// in the area's pixels.
-pub fn draw_on(root: &Area, s: &Small) -> Result<Plan, String> {
+pub fn draw_on<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    s: &Small,
+) -> Result<Plan, String> {
     let p = layout_on(root, s)?;
     render(root, s, &p)?;
     Ok(p)
 }
 
 /// The layout of `s` on a drawing area, text measured there, without drawing.
-pub fn layout_on(root: &Area, s: &Small) -> Result<Plan, String> {
+pub fn layout_on<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    s: &Small,
+) -> Result<Plan, String> {
     let (w, h) = root.dim_in_pixel();
     let measure = |t: &str, size: f64| -> (f64, f64) {
         let style = TextStyle::from(("sans-serif", size).into_font());
@@ -1612,8 +1618,8 @@ fn stroke(color: RGBColor, w: f64, d: f64) -> ShapeStyle {
 }
 
 /// A polyline in pixels with a dash pattern.
-fn path(
-    root: &Area,
+fn path<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
     pts: Vec<(f64, f64)>,
     st: ShapeStyle,
     dash: Dash,
@@ -1639,7 +1645,11 @@ fn text_style(size: f64, color: &RGBColor) -> TextStyle<'_> {
         .pos(Pos::new(HPos::Left, VPos::Center))
 }
 
-fn render(root: &Area, s: &Small, p: &Plan) -> Result<(), String> {
+fn render<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    s: &Small,
+    p: &Plan,
+) -> Result<(), String> {
     let d = p.dpr;
     let plot = p.plot;
     let ink = RGBColor(33, 37, 41);
@@ -1888,8 +1898,8 @@ fn render(root: &Area, s: &Small, p: &Plan) -> Result<(), String> {
 }
 
 /// An arrow pointing at `(x, tip)`, `len` long, coming from above (`dir` −1) or below (+1).
-fn arrow(
-    root: &Area,
+fn arrow<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
     x: f64,
     tip: f64,
     dir: f64,
@@ -1920,7 +1930,11 @@ fn darker(c: RGBColor) -> RGBColor {
 }
 
 /// A white backing behind a text box.
-fn backing(root: &Area, r: &Rect, d: f64) -> Result<(), String> {
+fn backing<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    r: &Rect,
+    d: f64,
+) -> Result<(), String> {
     root.draw(&Rectangle::new(
         r.grown(d).corners(),
         WHITE.mix(0.9).filled(),
@@ -1929,7 +1943,12 @@ fn backing(root: &Area, r: &Rect, d: f64) -> Result<(), String> {
 }
 
 /// A text drawn at the left of its box, vertically centred.
-fn label(root: &Area, t: &PlacedText, size: f64, color: RGBColor) -> Result<(), String> {
+fn label<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    t: &PlacedText,
+    size: f64,
+    color: RGBColor,
+) -> Result<(), String> {
     root.draw_text(
         &t.text,
         &text_style(size, &color),
