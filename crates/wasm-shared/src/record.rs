@@ -1,6 +1,6 @@
 //! A drawing backend that paints nothing and records every call made to it, one line a call
 //! (shapes with their pixel coordinates, colours and widths; texts with their font, anchor and
-//! position), with text measured as a sans-serif font's: what a chart draws, checked natively.
+//! position; the texts measured), with text measured as a sans-serif font's: what a chart draws, checked natively.
 
 use plotters_backend::text_anchor::{HPos, VPos};
 use plotters_backend::{
@@ -191,6 +191,7 @@ impl DrawingBackend for Record {
         s: &S,
     ) -> Result<(u32, u32), Failure> {
         let w = 0.58 * s.size() * text.chars().count() as f64;
+        self.push(format!("measure {text:?} {}px", s.size()));
         Ok((w.ceil() as u32, (s.size() * 1.15).ceil() as u32))
     }
 }
