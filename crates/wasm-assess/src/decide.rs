@@ -22,10 +22,12 @@ use wasm_bindgen::prelude::*;
 use web_sys::OffscreenCanvas;
 
 use crate::Assess;
+use groundvib_chart::palette;
+use groundvib_chart::{Chart, Dash, Legend, Line, Marker};
+use groundvib_wasm_shared::canvas;
 use groundvib_wasm_shared::convert::{
     self, canvas_error, option_error, params_from_js, state_error, to_js_error,
 };
-use groundvib_wasm_shared::small::{self, Dash, Legend, Line, Marker, Small};
 
 /// Points of the exceedance-probability curves.
 const EXCEEDANCE_POINTS: usize = 160;
@@ -220,7 +222,7 @@ impl Assess {
             one.push((x * scale, p));
             both.push((x * scale, p * (2.0 - p)));
         }
-        let mut p = Small::new(
+        let mut p = Chart::new(
             &format!(
                 "Probability of exceeding a level at least once in {} s",
                 sig4(duration_s)
@@ -239,14 +241,14 @@ impl Assess {
                 "x exceeds the level (E[max] = {})",
                 sig4(t.expected_max * scale)
             ),
-            color: small::BLUE,
+            color: palette::BLUE,
             dash: Dash::Solid,
             width: 1.8,
             points: one,
         });
         p.lines.push(Line {
             label: format!("|x| exceeds it (E[max|x|] = {})", sig4(abs_max * scale)),
-            color: small::VERMILLION,
+            color: palette::VERMILLION,
             dash: Dash::Dashed,
             width: 1.8,
             points: both,
@@ -254,10 +256,10 @@ impl Assess {
         p.markers.push(Marker {
             x: t.expected_max * scale,
             label: "E[max]".into(),
-            color: small::GREEN,
+            color: palette::GREEN,
             dash: Dash::Dotted,
         });
-        small::draw(&canvas, &p).map_err(canvas_error)?;
+        canvas::draw(&canvas, &p).map_err(canvas_error)?;
         let crossings = t.zero_upcrossing_rate_hz * duration_s;
         let aria = format!(
             "Probability that the {} exceeds a level at least once in {} s, against the level from 0 to {} {plot_unit}: it falls from 1 to 0 around the expected maximum {} {plot_unit} (of the magnitude, {} {plot_unit}).",

@@ -18,11 +18,13 @@ use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
 use web_sys::OffscreenCanvas;
 
+use groundvib_chart::palette;
+use groundvib_chart::{Bars, Chart, Dash, Legend, Line};
+use groundvib_wasm_shared::canvas;
 use groundvib_wasm_shared::convert::{
     self, canvas_error, option_error, params_from_js, to_js_error,
 };
 use groundvib_wasm_shared::limits::clamp_dpr;
-use groundvib_wasm_shared::small::{self, Bars, Dash, Legend, Line, Small};
 
 /// The model's railway from the page's `railway` object (`null`: road).
 fn railway_of(
@@ -455,7 +457,7 @@ pub fn draw_simulation(
     let l = s.length_m;
     // the road
     let width = (l / 800.0).max(1.0);
-    let mut r = Small::new(
+    let mut r = Chart::new(
         "Axles on the ring road at t = 0",
         "Position along the road (m)",
         "Axle mass (kg)",
@@ -468,7 +470,7 @@ pub fn draw_simulation(
     r.y_fixed = Some((0.0, top * 1.15));
     r.bars = Some(Bars {
         label: "axles".into(),
-        color: small::BLUE,
+        color: palette::BLUE,
         bars: s
             .axles
             .iter()
@@ -477,10 +479,10 @@ pub fn draw_simulation(
         alpha: 0.9,
     });
     if let Some(c) = &road {
-        small::draw(c, &r).map_err(canvas_error)?;
+        canvas::draw(c, &r).map_err(canvas_error)?;
     }
     // the record
-    let mut rec = Small::new(
+    let mut rec = Chart::new(
         &format!("The {} at the receiver", s.quantity.name()),
         "Time (s)",
         &format!(
@@ -495,13 +497,13 @@ pub fn draw_simulation(
     rec.dpr = dpr;
     rec.lines.push(Line {
         label: "record".into(),
-        color: small::BLUE,
+        color: palette::BLUE,
         dash: Dash::Solid,
         width: 1.0,
         points: s.record.clone(),
     });
     if let Some(c) = &record {
-        small::draw(c, &rec).map_err(canvas_error)?;
+        canvas::draw(c, &rec).map_err(canvas_error)?;
     }
     // the spectrum
     let keep: Vec<usize> = (0..s.frequency_hz.len())
@@ -521,7 +523,7 @@ pub fn draw_simulation(
             .collect::<Vec<f64>>()
     };
     let unit = s.unit.replace("^2", "²");
-    let mut sp = Small::new(
+    let mut sp = Chart::new(
         &format!(
             "Averaged periodogram of {} realisation{}",
             s.realisations,
@@ -535,7 +537,7 @@ pub fn draw_simulation(
     sp.legend = Legend::Above;
     sp.lines.push(line(
         "simulated".into(),
-        small::VERMILLION,
+        palette::VERMILLION,
         Dash::Solid,
         1.0,
         &f,
@@ -543,7 +545,7 @@ pub fn draw_simulation(
     ));
     sp.lines.push(line(
         "theory".into(),
-        small::BLUE,
+        palette::BLUE,
         Dash::Solid,
         2.0,
         &f,
@@ -551,7 +553,7 @@ pub fn draw_simulation(
     ));
     sp.lines.push(line(
         "95 % χ² band".into(),
-        small::GREEN,
+        palette::GREEN,
         Dash::Dashed,
         1.2,
         &f,
@@ -559,14 +561,14 @@ pub fn draw_simulation(
     ));
     sp.lines.push(line(
         "95 % χ² band (upper)".into(),
-        small::GREEN,
+        palette::GREEN,
         Dash::Dashed,
         1.2,
         &f,
         &pick(&s.theory, hi),
     ));
     if let Some(c) = &spectrum {
-        small::draw(c, &sp).map_err(canvas_error)?;
+        canvas::draw(c, &sp).map_err(canvas_error)?;
     }
     Ok(vec![
         format!("{} axles on a {} m ring road at t = 0, their masses up to {} kg.", s.axles.len(), sig4(l), sig4(top)),

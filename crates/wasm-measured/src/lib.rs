@@ -35,13 +35,13 @@ use serde::Serialize;
 use wasm_bindgen::prelude::*;
 use web_sys::OffscreenCanvas;
 
+use groundvib_chart::palette::{hex, station_color};
 use groundvib_wasm_shared::convert::{
     canvas_error, option_error, params_from_js, read_settings, state_error, to_js, to_js_error,
 };
 use groundvib_wasm_shared::limits::clamp_dpr;
 use groundvib_wasm_shared::measured_options::{AnalyzeOptions, FitOptionsJs};
 use groundvib_wasm_shared::overlay::OverlayStation;
-use groundvib_wasm_shared::plot::{hex, station_color};
 
 /// What a measured-data file holds (serialized as `"records"`, `"spectra"`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]

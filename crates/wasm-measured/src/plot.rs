@@ -1,28 +1,23 @@
 //! The small plots of the "Measured data" panel, drawn on canvases at device-pixel
-//! resolution with the explorer's plot layout ([`groundvib_wasm_shared::small`]: numbered axes, 12-px fonts
-//! and more, legends above the plot area): the records (min/max per pixel column), the
+//! resolution as the explorer's charts ([`groundvib_chart`]: numbered axes, 12-px fonts and
+//! more, legends above the plot area): the records (min/max per pixel column), the
 //! cross-correlation of each pair with its picked lag, and the coherence of each pair.
 
+use groundvib_chart::palette::{
+    station_color, BLACK_OI, BLUE, GREEN, ORANGE, PURPLE, SKY, VERMILLION,
+};
+use groundvib_chart::{Bars, Chart, Dash, Legend, Line, Marker};
 use groundvib_engine::format::sig4;
 use groundvib_engine::site::SiteAnalysis;
 use groundvib_engine::table::TimeSeries;
-use groundvib_wasm_shared::canvas::Canvas2d;
+use groundvib_wasm_shared::canvas::{self, Area, Canvas2d};
 use plotters::prelude::*;
 use web_sys::OffscreenCanvas;
 
 use crate::envelope;
-use groundvib_wasm_shared::plot::station_color;
-use groundvib_wasm_shared::small::{self, Area, Bars, Dash, Legend, Line, Marker, Small};
 
 /// Pair colours: the Okabe–Ito palette from blue on.
-const PAIR_COLORS: [RGBColor; 6] = [
-    RGBColor(0, 114, 178),
-    RGBColor(213, 94, 0),
-    RGBColor(0, 158, 115),
-    RGBColor(204, 121, 167),
-    RGBColor(230, 159, 0),
-    RGBColor(86, 180, 233),
-];
+const PAIR_COLORS: [RGBColor; 6] = [BLUE, VERMILLION, GREEN, PURPLE, ORANGE, SKY];
 
 fn root(canvas: &OffscreenCanvas) -> Result<Area, String> {
     let backend = Canvas2d::new(canvas).ok_or("no 2-D context on the canvas")?;
@@ -45,8 +40,8 @@ fn usable(lo: f64, hi: f64) -> (f64, f64) {
 }
 
 /// A linear plot of the panel.
-fn linear(x_desc: &str, y_desc: &str, x: (f64, f64), y: (f64, f64), dpr: f64) -> Small {
-    let mut p = Small::new("", x_desc, y_desc, x);
+fn linear(x_desc: &str, y_desc: &str, x: (f64, f64), y: (f64, f64), dpr: f64) -> Chart {
+    let mut p = Chart::new("", x_desc, y_desc, x);
     p.x_log = false;
     p.y_log = false;
     p.y_fixed = Some(y);
@@ -121,13 +116,13 @@ pub(crate) fn records(
     }
     let left = strips
         .iter()
-        .map(|(area, p, _)| small::layout_on(area, p).map(|l| l.plot.x0))
+        .map(|(area, p, _)| groundvib_chart::layout_on(area, p).map(|l| l.plot.x0))
         .collect::<Result<Vec<f64>, String>>()?
         .into_iter()
         .fold(0.0, f64::max);
     for (area, mut p, ch) in strips {
         p.min_left = left;
-        let plan = small::draw_on(&area, &p)?;
+        let layout = groundvib_chart::draw_on(&area, &p)?;
         // The station's name and unit in the strip's top-left corner, on a light backing.
         let text = format!("{} ({})", ch.name, unit.replace("^2", "²"));
         let style = ("sans-serif", px(12.0))
@@ -135,8 +130,8 @@ pub(crate) fn records(
             .color(&RGBColor(27, 31, 36));
         let (tw, th) = area.estimate_text_size(&text, &style).unwrap_or((0, 0));
         let (x, y) = (
-            plan.plot.x0.round() as i32 + px(4.0),
-            plan.plot.y0.round() as i32 + px(2.0),
+            layout.plot.x0.round() as i32 + px(4.0),
+            layout.plot.y0.round() as i32 + px(2.0),
         );
         area.draw(&Rectangle::new(
             [
@@ -234,7 +229,7 @@ pub(crate) fn coherence(
     if b1 > b0 {
         p.bars = Some(Bars {
             label: format!("analysis band {}–{} Hz", sig4(b0), sig4(b1)),
-            color: RGBColor(0, 0, 0),
+            color: BLACK_OI,
             bars: vec![(b0, b1, 1.05)],
             alpha: 0.06,
         });
@@ -261,8 +256,8 @@ pub(crate) fn coherence(
     draw_alone(canvas, &p)
 }
 
-fn draw_alone(canvas: &OffscreenCanvas, p: &Small) -> Result<(), String> {
-    small::draw(canvas, p).map(|_| ())
+fn draw_alone(canvas: &OffscreenCanvas, p: &Chart) -> Result<(), String> {
+    canvas::draw(canvas, p).map(|_| ())
 }
 
 #[cfg(test)]

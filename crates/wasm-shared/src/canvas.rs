@@ -1,11 +1,15 @@
 //! A `plotters` backend on a canvas's 2-D context: a page's `<canvas>` or an `OffscreenCanvas`
-//! (in a Web Worker, whose drawing the page shows as an `ImageBitmap`).
+//! (in a Web Worker, whose drawing the page shows as an `ImageBitmap`), and a chart drawn on
+//! one ([`draw`]).
 //!
 //! Text is measured with the context's own `measureText` (`plotters`' web font code appends a
 //! `<span>` to the page and reads its `offsetHeight`: a forced layout per tick label, and no
 //! page at all in a worker). The context's state (colours, line width, font, alignment) is
 //! set only when it changes: every setter is a call into JS with a string to decode.
 
+use groundvib_chart::{Chart, Layout};
+use plotters::coord::Shift;
+use plotters::drawing::DrawingArea;
 use plotters_backend::text_anchor::{HPos, VPos};
 use plotters_backend::{
     BackendColor, BackendCoord, BackendStyle, BackendTextStyle, DrawingBackend, DrawingErrorKind,
@@ -56,6 +60,15 @@ impl Surface for OffscreenCanvas {
         let c = self.get_context("2d").ok()??;
         Some((c.unchecked_into(), self.width(), self.height()))
     }
+}
+
+/// A drawing area on a canvas.
+pub type Area = DrawingArea<Canvas2d, Shift>;
+
+/// Draw `chart` on `canvas` (whose pixel size the caller has set); returns the layout drawn.
+pub fn draw(canvas: &impl Surface, chart: &Chart) -> Result<Layout, String> {
+    let backend = Canvas2d::new(canvas).ok_or("no 2-D context on the canvas")?;
+    groundvib_chart::draw(backend, chart)
 }
 
 /// A drawing error: the JS exception's text.

@@ -1,19 +1,18 @@
 //! # groundvib-wasm-shared
 //!
-//! What the three browser modules of groundvib share (each is its own wasm module: the core
-//! explorer on the page and in the compute workers, the teaching panels and the measured-data
-//! analysis in their workers): the one contract between JS and the engine ([`convert`]: JS
+//! What the four browser modules of groundvib share (each is its own wasm module: the core
+//! explorer on the page and in the compute workers, the teaching panels, the measured-data
+//! analysis and the decision panels in their workers): the one contract between JS and the engine ([`convert`]: JS
 //! values in and out, every error a JS `Error` with a `key`), the main plot's state as drawn
 //! handed to a worker ([`drawn`]), the display [`options`], the
-//! bounds ([`limits`]), and the plots ([`small`], [`plot`]) drawn through a `plotters` backend
-//! on a page's `<canvas>` or on an `OffscreenCanvas` in a worker ([`canvas`]).
+//! bounds ([`limits`]); and, over the charts of `groundvib-chart` (laid out and drawn through
+//! any `plotters` backend), the canvas backend ([`canvas`]: a page's `<canvas>` or an
+//! `OffscreenCanvas` in a worker) and the main PSD plot ([`psd_plot`]).
 //!
 //! Nothing here is exported to JS: each module exports its own bindings.
 
 #![forbid(unsafe_code)]
 
-#[cfg(test)]
-mod calls;
 pub mod canvas;
 pub mod convert;
 pub mod drawn;
@@ -22,9 +21,7 @@ pub mod measured_options;
 pub mod mix;
 pub mod options;
 pub mod overlay;
-pub mod plot;
-pub mod record;
-pub mod small;
+pub mod psd_plot;
 pub mod stage;
 
 pub use options::Options;

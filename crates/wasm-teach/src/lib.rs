@@ -19,6 +19,9 @@
 
 use std::f64::consts::TAU;
 
+use groundvib_chart::layout::PlacedText;
+use groundvib_chart::palette::{self, hex};
+use groundvib_chart::{Bars, Chart, Dash, Layout, Legend, Line, Marker};
 use groundvib_engine::analysis::{welch, Record, WelchOptions};
 use groundvib_engine::bands::{curve_band_rms, velocity_level_db, V_REF_ISO_M_S, V_REF_VDB_M_S};
 use groundvib_engine::criteria::{Criterion, Shape};
@@ -28,13 +31,11 @@ use groundvib_engine::peaks::{count_record, peak_density_of, synthesis_lines, Sa
 use groundvib_engine::stats::{Moments, TimeStats};
 use groundvib_engine::synthesis::{curve_psd, from_curve};
 use groundvib_engine::{Convention, Curve, Error, FrequencyGrid, Model, Quantity};
+use groundvib_wasm_shared::canvas;
 use groundvib_wasm_shared::convert::{self, canvas_error, option_error, state_error, to_js_error};
 use groundvib_wasm_shared::drawn::Drawn;
 use groundvib_wasm_shared::limits::{check_picked_hz, MAX_RECORD_SAMPLES};
-use groundvib_wasm_shared::plot::{hex, SwatchStyle};
-use groundvib_wasm_shared::small::{
-    self, Bars, Dash, Legend, Line, Marker, PlacedText, Plan, Small,
-};
+use groundvib_wasm_shared::psd_plot::SwatchStyle;
 use groundvib_wasm_shared::stage::Stage;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
@@ -68,7 +69,7 @@ struct AxesJs {
 }
 
 impl AxesJs {
-    fn of(p: &Plan) -> Self {
+    fn of(p: &Layout) -> Self {
         let (x_ticks, y_ticks) = p.tick_texts();
         let boxes = p.text_boxes();
         let legible = boxes
@@ -224,7 +225,7 @@ fn range_text(points: &[(f64, f64)]) -> String {
 }
 
 /// Criterion line colours and patterns, in the order the page lists the checked ones.
-const CRITERION_STYLE: [(plotters::style::RGBColor, small::Dash); 6] = small::LINE_STYLES;
+const CRITERION_STYLE: [(plotters::style::RGBColor, Dash); 6] = palette::LINE_STYLES;
 
 /// The stage's value at angular frequency `w`.
 fn value(stage: Stage, model: &Model, w: f64) -> f64 {
@@ -440,7 +441,7 @@ impl Teach {
         let rms = (samples.iter().map(|x| x * x).sum::<f64>() / samples.len() as f64).sqrt();
         let shown = ((RECORD_PLOT_S * sample_rate_hz).ceil() as usize).clamp(2, samples.len());
         let unit = quantity.unit();
-        let mut plot = Small::new(
+        let mut plot = Chart::new(
             &format!(
                 "Random record, seed {seed}: first {} s",
                 sig4(shown as f64 / sample_rate_hz)
@@ -454,7 +455,7 @@ impl Teach {
         plot.dpr = s.options.dpr;
         plot.lines.push(Line {
             label: "record".into(),
-            color: small::BLUE,
+            color: palette::BLUE,
             dash: Dash::Solid,
             width: 1.0,
             points: samples[..shown]
@@ -463,7 +464,7 @@ impl Teach {
                 .map(|(i, x)| (i as f64 / sample_rate_hz, *x))
                 .collect(),
         });
-        small::draw(&canvas, &plot).map_err(canvas_error)?;
+        canvas::draw(&canvas, &plot).map_err(canvas_error)?;
         let out = SynthJs {
             samples: n,
             sample_rate_hz,
@@ -577,7 +578,7 @@ impl Teach {
             .collect();
         let unit = syn.quantity.unit();
         let pretty = unit.replace("^2", "²");
-        let mut p = Small::new(
+        let mut p = Chart::new(
             &format!("Heights of the record's {} maxima", c.maxima.len()),
             &format!("Height of a maximum ({pretty})"),
             &format!("Probability density (1/({pretty}))"),
@@ -595,18 +596,18 @@ impl Teach {
         p.y_fixed = Some((0.0, top * 1.1));
         p.bars = Some(Bars {
             label: "counted in this record".into(),
-            color: small::SKY,
+            color: palette::SKY,
             bars: bins.iter().map(|b| (b[0], b[1], b[2])).collect(),
             alpha: 0.55,
         });
         p.lines.push(Line {
             label: format!("predicted (α = {})", sig4(alpha)),
-            color: small::VERMILLION,
+            color: palette::VERMILLION,
             dash: Dash::Solid,
             width: 2.0,
             points: line,
         });
-        let drawn = small::draw(&canvas, &p).map_err(canvas_error)?;
+        let drawn = canvas::draw(&canvas, &p).map_err(canvas_error)?;
         let aria = format!(
             "Histogram of the heights of the record's {} local maxima, {} bars from {} to {} {unit}, as a probability density, with the predicted density of maxima for irregularity factor {} drawn as a line (Rayleigh for a narrow band, Gaussian for a broad one)",
             c.maxima.len(),
@@ -764,12 +765,12 @@ impl Teach {
                 _ => (title.to_owned(), explanation.to_owned()),
             };
             let title = title.as_str();
-            let mut p = Small::new(title, "Frequency (Hz)", y_desc, (f0, f1));
+            let mut p = Chart::new(title, "Frequency (Hz)", y_desc, (f0, f1));
             p.dpr = s.options.dpr;
             p.y_floor = 1e-10;
             p.lines.push(Line {
                 label: format!("{id:?}").to_lowercase(),
-                color: small::BLUE,
+                color: palette::BLUE,
                 dash: Dash::Solid,
                 width: 1.8,
                 points: std::mem::take(&mut series[k]),
@@ -779,7 +780,7 @@ impl Teach {
                     p.markers.push(Marker {
                         x: *m,
                         label: format!("f{} = {} Hz", i + 1, sig4(*m)),
-                        color: small::GREEN,
+                        color: palette::GREEN,
                         dash: Dash::Dotted,
                     });
                 }
@@ -788,11 +789,11 @@ impl Teach {
                 p.markers.push(Marker {
                     x: picked_hz,
                     label: String::new(),
-                    color: small::VERMILLION,
+                    color: palette::VERMILLION,
                     dash: Dash::Dashed,
                 });
             }
-            let drawn = small::draw(&canvases[k], &p).map_err(canvas_error)?;
+            let drawn = canvas::draw(&canvases[k], &p).map_err(canvas_error)?;
             let extra = if id == Stage::Vehicle {
                 format!(
                     "; coupled modes at {} Hz and {} Hz marked",
@@ -840,7 +841,7 @@ impl Teach {
             .as_ref()
             .ok_or_else(|| state_error("no curve yet"))?;
         let r = integrand(&s.model, f_hz).map_err(to_js_error)?;
-        let mut p = Small::new(
+        let mut p = Chart::new(
             &format!(
                 "Wavenumber integrand (2π)²|G(a,γ,ω)|² S_pp(γ,ω) at f = {} Hz (eq. 6)",
                 sig4(f_hz)
@@ -854,16 +855,16 @@ impl Teach {
         p.dpr = s.options.dpr;
         p.lines.push(Line {
             label: "integrand".into(),
-            color: small::BLUE,
+            color: palette::BLUE,
             dash: Dash::Solid,
             width: 1.6,
             points: r.points,
         });
         for m in &r.js.marks {
             let (color, dash) = match m.kind {
-                FeatureKind::Rayleigh => (small::VERMILLION, Dash::Dashed),
-                FeatureKind::Vehicle => (small::GREEN, Dash::Dotted),
-                FeatureKind::Roughness => (small::PURPLE, Dash::Long),
+                FeatureKind::Rayleigh => (palette::VERMILLION, Dash::Dashed),
+                FeatureKind::Vehicle => (palette::GREEN, Dash::Dotted),
+                FeatureKind::Roughness => (palette::PURPLE, Dash::Long),
             };
             p.markers.push(Marker {
                 x: m.gamma,
@@ -872,7 +873,7 @@ impl Teach {
                 dash,
             });
         }
-        let drawn = small::draw(&canvas, &p).map_err(canvas_error)?;
+        let drawn = canvas::draw(&canvas, &p).map_err(canvas_error)?;
         let mut js = r.js;
         js.label_boxes = drawn.marker_labels.iter().flatten().cloned().collect();
         js.axes = Some(AxesJs::of(&drawn));
@@ -910,7 +911,7 @@ impl Teach {
         .map_err(to_js_error)?;
         let v = params.values();
         let unit = q.unit();
-        let mut p = Small::new(
+        let mut p = Chart::new(
             &format!(
                 "Band RMS {} ({}–{} Hz) against distance",
                 q.name(),
@@ -925,7 +926,7 @@ impl Teach {
         p.y_floor = 1e-6;
         p.lines.push(Line {
             label: "band RMS".into(),
-            color: small::BLUE,
+            color: palette::BLUE,
             dash: Dash::Solid,
             width: 1.8,
             points: points.clone(),
@@ -935,7 +936,7 @@ impl Teach {
             p.markers.push(Marker {
                 x: v.u0,
                 label: format!("a = u0 = {} m: valid beyond", sig4(v.u0)),
-                color: small::VERMILLION,
+                color: palette::VERMILLION,
                 dash: Dash::Dashed,
             });
         }
@@ -943,11 +944,11 @@ impl Teach {
             p.markers.push(Marker {
                 x: v.a,
                 label: format!("a = {} m", sig4(v.a)),
-                color: small::GREEN,
+                color: palette::GREEN,
                 dash: Dash::Dotted,
             });
         }
-        let drawn = small::draw(&canvas, &p).map_err(canvas_error)?;
+        let drawn = canvas::draw(&canvas, &p).map_err(canvas_error)?;
         // The computed point nearest to a distance (on a log scale).
         let near = |d: f64| {
             points
@@ -1018,7 +1019,7 @@ impl Teach {
         let ids: Vec<String> = criteria.iter().filter_map(|x| x.as_string()).collect();
         let mut b = bands(&s.curve, &ids).map_err(to_js_error)?;
         let x_range = (b.covered_hz[0], b.covered_hz[1]);
-        let mut pa = Small::new(
+        let mut pa = Chart::new(
             "One-third-octave band RMS acceleration",
             "Band centre frequency (Hz)",
             "RMS (m/s²)",
@@ -1027,7 +1028,7 @@ impl Teach {
         pa.dpr = s.options.dpr;
         pa.bars = Some(Bars {
             label: "band RMS".into(),
-            color: small::BLUE,
+            color: palette::BLUE,
             bars: b
                 .rows
                 .iter()
@@ -1035,8 +1036,8 @@ impl Teach {
                 .collect(),
             alpha: 0.55,
         });
-        let drawn_a = small::draw(&acceleration, &pa).map_err(canvas_error)?;
-        let mut pv = Small::new(
+        let drawn_a = canvas::draw(&acceleration, &pa).map_err(canvas_error)?;
+        let mut pv = Chart::new(
             "One-third-octave band RMS velocity, with criteria",
             "Band centre frequency (Hz)",
             "RMS (m/s)",
@@ -1046,7 +1047,7 @@ impl Teach {
         pv.legend = Legend::Above;
         pv.bars = Some(Bars {
             label: "band RMS velocity".into(),
-            color: small::SKY,
+            color: palette::SKY,
             bars: b
                 .rows
                 .iter()
@@ -1076,7 +1077,7 @@ impl Teach {
                 points,
             });
         }
-        let drawn_v = small::draw(&velocity, &pv).map_err(canvas_error)?;
+        let drawn_v = canvas::draw(&velocity, &pv).map_err(canvas_error)?;
         b.axes_acceleration = Some(AxesJs::of(&drawn_a));
         b.axes_velocity = Some(AxesJs::of(&drawn_v));
         Ok(convert::to_js(&b))

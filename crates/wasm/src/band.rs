@@ -3,9 +3,10 @@
 //! behind the current curve with its p50 as a thin line. The page marks it stale when the
 //! state changes (it is then drawn faded until the new band arrives).
 
+use groundvib_chart::palette::hex;
 use groundvib_engine::Curve;
 use groundvib_wasm_shared::convert::{self, option_error, to_js_error};
-use groundvib_wasm_shared::plot::{self, LegendEntry, Role, SwatchStyle};
+use groundvib_wasm_shared::psd_plot::{self, LegendEntry, Role, SwatchStyle};
 use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
 
@@ -42,7 +43,7 @@ impl BandLine {
     }
 
     /// The band for the plot of `curve`: `None` for another unit or no overlap.
-    pub(crate) fn for_curve(&self, curve: &Curve) -> Option<plot::Band> {
+    pub(crate) fn for_curve(&self, curve: &Curve) -> Option<psd_plot::Band> {
         if self.unit != curve.unit {
             return None;
         }
@@ -51,7 +52,7 @@ impl BandLine {
             .filter(|p| p.0 > 0.0 && p.1 > 0.0 && p.2 > 0.0 && p.3 > 0.0)
             .filter(|p| p.1.is_finite() && p.3.is_finite())
             .collect();
-        (points.len() >= 2).then(|| plot::Band {
+        (points.len() >= 2).then(|| psd_plot::Band {
             label: self.label(),
             p50_label: format!("p50 ({} samples)", self.samples),
             stale: self.stale,
@@ -61,8 +62,8 @@ impl BandLine {
 }
 
 /// The legend entries of a band drawn on the plot.
-pub(crate) fn band_entries(b: &plot::Band, a: f64) -> [LegendEntry; 2] {
-    let color = plot::hex(plot::BAND);
+pub(crate) fn band_entries(b: &psd_plot::Band, a: f64) -> [LegendEntry; 2] {
+    let color = hex(psd_plot::BAND);
     [
         LegendEntry {
             label: b.label.clone(),
@@ -161,7 +162,7 @@ impl Explorer {
 
 impl Explorer {
     /// The band to draw on the last curve, if any.
-    pub(crate) fn drawn_band(&self, curve: &Curve) -> Option<plot::Band> {
+    pub(crate) fn drawn_band(&self, curve: &Curve) -> Option<psd_plot::Band> {
         self.band.as_ref().and_then(|b| b.for_curve(curve))
     }
 

@@ -37,6 +37,8 @@ mod mix;
 mod pins;
 mod receivers;
 
+use groundvib_chart::palette::station_color;
+use groundvib_chart::Dash;
 use groundvib_engine::criteria::{Shape, CRITERIA};
 use groundvib_engine::format::sig4;
 use groundvib_engine::presets::PresetKind;
@@ -48,8 +50,7 @@ use groundvib_wasm_shared::canvas::Surface;
 use groundvib_wasm_shared::convert::{self, options_from_js, to_js_error};
 use groundvib_wasm_shared::measured_options::MeasuredDefaults;
 use groundvib_wasm_shared::overlay::OverlayStation;
-use groundvib_wasm_shared::plot::{self, LegendEntry, Role, Series};
-use groundvib_wasm_shared::small::Dash;
+use groundvib_wasm_shared::psd_plot::{self, LegendEntry, Role, Series};
 use groundvib_wasm_shared::Options;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
@@ -344,7 +345,7 @@ struct State {
     extra: Vec<Series>,
     /// The model's entry, then one per line of `extra`.
     legend: Vec<LegendEntry>,
-    frame: Option<plot::Frame>,
+    frame: Option<psd_plot::Frame>,
 }
 
 /// A line of the overlay as drawn: its legend entry and its points in the plot's unit.
@@ -558,7 +559,7 @@ impl Explorer {
         let band = self.state.as_ref().and_then(|s| self.drawn_band(&s.curve));
         if let Some(s) = self.state.as_mut() {
             s.frame = Some(
-                plot::draw(
+                psd_plot::draw(
                     &self.canvas,
                     &s.curve,
                     &s.main_label,
@@ -587,7 +588,7 @@ impl Explorer {
         let dpr = groundvib_wasm_shared::limits::check_dpr("dpr", dpr).map_err(to_js_error)?;
         let options = Options { dpr, ..s.options };
         let band = self.drawn_band(&s.curve);
-        plot::draw(
+        psd_plot::draw(
             canvas,
             &s.curve,
             &s.main_label,
@@ -815,7 +816,7 @@ impl Explorer {
         }
         let (f0, f1) = (f[0], f[f.len() - 1]);
         for (i, s) in self.stations.iter().enumerate() {
-            let color = plot::station_color(s.column);
+            let color = station_color(s.column);
             let points: Vec<(f64, f64)> = s
                 .frequency_hz
                 .iter()
@@ -848,7 +849,7 @@ impl Explorer {
                 dash: Dash::Dashed,
                 role: Role::Prediction,
                 distance_m: s.distance_m,
-                points: plot::positive_points(c),
+                points: psd_plot::positive_points(c),
             });
         }
         extra

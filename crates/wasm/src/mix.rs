@@ -3,13 +3,14 @@
 //! curve of the plan (computed in the page's workers like any other line); the plotted model
 //! line is their sum, and each stream is drawn dashed in its own colour under it.
 
+use groundvib_chart::palette::station_color;
+use groundvib_chart::Dash;
 use groundvib_engine::format::sig4;
 use groundvib_engine::mix::{Mix, StreamSpec, MAX_STREAMS};
 use groundvib_engine::{Curve, Params};
 use groundvib_wasm_shared::convert::{self, option_error, params_from_js, to_js_error};
 use groundvib_wasm_shared::mix::specs_from_js;
-use groundvib_wasm_shared::plot::{self, Role, Series};
-use groundvib_wasm_shared::small::Dash;
+use groundvib_wasm_shared::psd_plot::{self, Role, Series};
 use groundvib_wasm_shared::Options;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
@@ -132,11 +133,11 @@ impl Explorer {
             .enumerate()
             .map(|(i, (s, c))| Series {
                 label: stream_label(i, &self.mix[i], &s.params),
-                color: plot::station_color(i),
+                color: station_color(i),
                 dash: Dash::Dashed,
                 role: Role::Stream,
                 distance_m: s.params.values().a,
-                points: plot::positive_points(c),
+                points: psd_plot::positive_points(c),
             })
             .collect()
     }

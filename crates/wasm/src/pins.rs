@@ -2,14 +2,15 @@
 //! the quantity, convention or frequency band changes) and the Welch PSD of a random record
 //! (synthesised by the teaching module in its worker, handed over as data).
 
+use groundvib_chart::palette::{self, LINE_STYLES};
+use groundvib_chart::Dash;
 use groundvib_engine::format::sig4;
 use groundvib_engine::params::{spec, KEYS};
 use groundvib_engine::railway::RailwayConfig;
 use groundvib_engine::spectrum::convert_psd;
 use groundvib_engine::{Convention, Curve, Params, Quantity};
 use groundvib_wasm_shared::convert::{self, option_error, state_error, to_js_error};
-use groundvib_wasm_shared::plot::{self, Role, Series};
-use groundvib_wasm_shared::small::{self, Dash};
+use groundvib_wasm_shared::psd_plot::{self, Role, Series};
 use groundvib_wasm_shared::Options;
 use wasm_bindgen::prelude::*;
 
@@ -22,7 +23,7 @@ pub const MAX_PINS: usize = 6;
 const PIN_POINTS: usize = 256;
 
 /// Colours and dash patterns of pins, in pin order (the current curve is blue).
-const PIN_STYLE: [(plotters::style::RGBColor, Dash); MAX_PINS] = small::LINE_STYLES;
+const PIN_STYLE: [(plotters::style::RGBColor, Dash); MAX_PINS] = LINE_STYLES;
 
 /// What a pinned curve was computed for.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -198,13 +199,13 @@ impl Explorer {
                 dash,
                 role: Role::Pin,
                 distance_m: pin.params.values().a,
-                points: plot::positive_points(c),
+                points: psd_plot::positive_points(c),
             });
         }
         if let Some(s) = self.record.as_ref().filter(|s| s.show) {
             extra.push(Series {
                 label: format!("random record (seed {}): Welch PSD", s.seed),
-                color: small::BLACK_OI,
+                color: palette::BLACK_OI,
                 dash: Dash::Solid,
                 role: Role::Record,
                 distance_m: p.values().a,

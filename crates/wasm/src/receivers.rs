@@ -3,13 +3,14 @@
 //! changed, so the lines follow the sliders; 128 frequencies each, computed with the other curves
 //! of a drawing (in the page's workers).
 
+use groundvib_chart::palette;
+use groundvib_chart::Dash;
 use groundvib_engine::format::sig4;
 use groundvib_engine::params;
 use groundvib_engine::railway::RailwayConfig;
 use groundvib_engine::{Curve, Params};
 use groundvib_wasm_shared::convert::{option_error, to_js_error};
-use groundvib_wasm_shared::plot::{self, Role, Series};
-use groundvib_wasm_shared::small::{self, Dash};
+use groundvib_wasm_shared::psd_plot::{self, Role, Series};
 use groundvib_wasm_shared::Options;
 use wasm_bindgen::prelude::*;
 
@@ -21,8 +22,12 @@ pub const MAX_RECEIVERS: usize = 4;
 /// Frequencies of each receiver's curve.
 const RECEIVER_POINTS: usize = 128;
 /// Receiver colours (Okabe–Ito), solid thin lines (pins are dashed).
-const RECEIVER_COLORS: [plotters::style::RGBColor; MAX_RECEIVERS] =
-    [small::ORANGE, small::SKY, small::GREEN, small::PURPLE];
+const RECEIVER_COLORS: [plotters::style::RGBColor; MAX_RECEIVERS] = [
+    palette::ORANGE,
+    palette::SKY,
+    palette::GREEN,
+    palette::PURPLE,
+];
 
 #[wasm_bindgen]
 impl Explorer {
@@ -87,7 +92,7 @@ impl Explorer {
                 dash: Dash::Solid,
                 role: Role::Receiver,
                 distance_m: d,
-                points: plot::positive_points(c),
+                points: psd_plot::positive_points(c),
             });
         }
     }

@@ -1,38 +1,19 @@
 //! The ground-PSD plot: log-log (or log-frequency and dB) axes with units, grid and labels,
-//! drawn by `plotters` on a canvas at device-pixel resolution.
+//! a [`Chart`] drawn on a canvas at device-pixel resolution; where it was drawn ([`Frame`], for
+//! the crosshair), its lines ([`Series`], [`Band`]) and the page's legend of them
+//! ([`LegendEntry`]).
 
+use groundvib_chart::palette::{hex, BLUE, SKY};
+use groundvib_chart::{Chart, Dash, Fill, Legend, Line};
 use groundvib_engine::Curve;
-use plotters::prelude::*;
+use plotters::style::RGBColor;
 use serde::Serialize;
 
-use crate::canvas::Surface;
+use crate::canvas::{self, Surface};
 use crate::options::Options;
-use crate::small::{self, Dash, Fill, Legend, Line, Small};
 
 /// Curve colour: blue of the Okabe–Ito palette (safe for colour-blind readers).
-pub const CURVE: RGBColor = RGBColor(0, 114, 178);
-
-/// Colours of measuring stations, in column order: the rest of the Okabe–Ito palette
-/// (vermillion, bluish green, reddish purple, orange, sky blue, black; yellow left out, it is
-/// hard to see on white).
-pub const STATION_COLORS: [RGBColor; 6] = [
-    RGBColor(213, 94, 0),
-    RGBColor(0, 158, 115),
-    RGBColor(204, 121, 167),
-    RGBColor(230, 159, 0),
-    RGBColor(86, 180, 233),
-    RGBColor(0, 0, 0),
-];
-
-/// The station colour of data column `i` (0-based), cycling.
-pub fn station_color(i: usize) -> RGBColor {
-    STATION_COLORS[i % STATION_COLORS.len()]
-}
-
-/// `#rrggbb` of a colour, for the page's HTML legend.
-pub fn hex(c: RGBColor) -> String {
-    format!("#{:02x}{:02x}{:02x}", c.0, c.1, c.2)
-}
+pub const CURVE: RGBColor = BLUE;
 
 /// Where the last plot was drawn, for the crosshair.
 #[derive(Debug, Clone, Copy)]
@@ -243,7 +224,7 @@ pub struct Band {
 }
 
 /// Colour of the percentile band (sky blue of the Okabe–Ito palette).
-pub const BAND: RGBColor = small::SKY;
+pub const BAND: RGBColor = SKY;
 /// Opacity of the band's shading, and of a stale band's.
 pub const BAND_ALPHA: (f64, f64) = (0.35, 0.12);
 
@@ -260,7 +241,7 @@ pub fn draw(
     o: &Options,
 ) -> Result<Frame, String> {
     let s = chart(curve, main_label, extra, band, o)?;
-    let p = small::draw(canvas, &s)?;
+    let p = canvas::draw(canvas, &s)?;
     Ok(Frame {
         x_px: (p.plot.x0, p.plot.x1),
         y_px: (p.plot.y0, p.plot.y1),
@@ -277,7 +258,7 @@ pub fn chart(
     extra: &[Series],
     band: Option<&Band>,
     o: &Options,
-) -> Result<Small, String> {
+) -> Result<Chart, String> {
     let n = curve.frequency_hz.len();
     if n < 2 {
         return Err("a curve needs at least two frequencies".into());
@@ -289,7 +270,7 @@ pub fn chart(
     } else {
         format!("PSD ({unit})")
     };
-    let mut s = Small::new("", "Frequency (Hz)", &label, f_range);
+    let mut s = Chart::new("", "Frequency (Hz)", &label, f_range);
     s.dpr = o.dpr;
     s.font_px = 13.0;
     s.legend = if extra.is_empty() && band.is_none() {
@@ -393,4 +374,82 @@ pub fn positive_points(c: &Curve) -> Vec<(f64, f64)> {
         .filter(|(_, y)| **y > 0.0)
         .map(|(x, y)| (*x, *y))
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use groundvib_chart::palette::{station_color, LINE_STYLES};
+    use groundvib_chart::record::Record;
+    use groundvib_engine::{Convention, Quantity};
+
+    fn curve(n: usize, f: impl Fn(f64) -> f64) -> Vec<(f64, f64)> {
+        (0..n)
+            .map(|i| {
+                let x = 0.5 * 200f64.powf(i as f64 / (n - 1) as f64);
+                (x, f(x))
+            })
+            .collect()
+    }
+
+    fn psd(db: bool, stale: bool) -> Chart {
+        let pts = curve(300, |f| 1e-9 / (1.0 + (f / 8.0).powi(4)));
+        let c = Curve {
+            frequency_hz: pts.iter().map(|p| p.0).collect(),
+            psd: pts.iter().map(|p| p.1).collect(),
+            unit: "(m/s^2)^2/Hz".into(),
+            quantity: Quantity::Acceleration,
+            convention: Convention::OneSidedHz,
+            evaluations: vec![0; pts.len()],
+            converged: true,
+            cell_averaged: false,
+        };
+        let extra = vec![
+            Series {
+                label: "station 1".into(),
+                color: station_color(0),
+                dash: Dash::Solid,
+                role: Role::Measured,
+                distance_m: 10.0,
+                points: pts.iter().map(|p| (p.0, p.1 * 0.7)).collect(),
+            },
+            Series {
+                label: "pin 1".into(),
+                color: LINE_STYLES[2].0,
+                dash: LINE_STYLES[2].1,
+                role: Role::Pin,
+                distance_m: 10.0,
+                points: pts.iter().map(|p| (p.0, p.1 * 3.0)).collect(),
+            },
+        ];
+        let band = Band {
+            label: "p10–p90".into(),
+            p50_label: "p50".into(),
+            stale,
+            points: pts
+                .iter()
+                .map(|p| (p.0, p.1 * 0.5, p.1 * 1.1, p.1 * 2.0))
+                .collect(),
+        };
+        let o = Options {
+            db,
+            dpr: 2.0,
+            ..Options::default()
+        };
+        chart(&c, "model at a = 10 m", &extra, Some(&band), &o).unwrap()
+    }
+
+    /// The PSD plot's drawing calls, as recorded before the chart module was split (issue 24;
+    /// see `crates/chart/tests/drawn.rs`), on log axes and in dB with a stale band.
+    #[test]
+    fn the_psd_plot_draws_as_recorded() {
+        for (name, db, stale, digest) in [
+            ("psd_log", false, false, 0xa3ca_f20c_7419_7b31),
+            ("psd_db", true, true, 0x2b61_d171_2b40_f0ae),
+        ] {
+            let (r, layout) = Record::chart(&psd(db, stale), 1400, 800).unwrap();
+            r.keep(name, &layout).unwrap();
+            assert_eq!(r.digest(), digest, "{name}: {:#018x}", r.digest());
+        }
+    }
 }

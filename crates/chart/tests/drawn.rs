@@ -1,24 +1,17 @@
-//! What every kind of chart draws, call by call, on a recording backend (temporary check of
-//! the chart module's refactor: the logs are written to `$GROUNDVIB_CALLS_DIR`).
+//! What every kind of chart draws, call by call, on a recording backend: each chart's calls
+//! are checked against a digest recorded before the chart module was split (issue 24), so a
+//! refactor that moves a pixel fails here. A change meant to draw differently updates the
+//! digests: run with `GROUNDVIB_CALLS_DIR=dir` before and after it to see, call by call, what
+//! it changed (the files also hold the layout drawn).
 
-use crate::plot::{self, Band, Role, Series};
-use crate::record::Record;
-use crate::small::*;
-use crate::Options;
-use groundvib_engine::{Convention, Curve, Quantity};
+use groundvib_chart::palette::*;
+use groundvib_chart::record::Record;
+use groundvib_chart::*;
 use plotters::prelude::{IntoDrawingArea, RGBColor, WHITE};
 
-fn log(name: &str, w: u32, h: u32, s: &Small) -> Record {
-    let r = Record::new(w, h);
-    let root = r.clone().into_drawing_area();
-    root.fill(&WHITE).unwrap();
-    let p = draw_on(&root, s).unwrap();
-    root.present().unwrap();
-    r.push(format!("{p:?}"));
-    if let Ok(dir) = std::env::var("GROUNDVIB_CALLS_DIR") {
-        std::fs::create_dir_all(&dir).unwrap();
-        std::fs::write(format!("{dir}/{name}.txt"), r.text()).unwrap();
-    }
+fn log(name: &str, w: u32, h: u32, s: &Chart) -> Record {
+    let (r, layout) = Record::chart(s, w, h).unwrap();
+    r.keep(name, &layout).unwrap();
     r
 }
 
@@ -41,11 +34,11 @@ fn curve(n: usize, f: impl Fn(f64) -> f64) -> Vec<(f64, f64)> {
         .collect()
 }
 
-fn samples() -> Vec<(&'static str, u32, u32, Small)> {
+fn samples() -> Vec<(&'static str, u32, u32, Chart)> {
     let mut out = Vec::new();
     // a stage plot cut below the range, at two pixel ratios
     for (name, w, h, dpr) in [("stage1", 380, 240, 1.0), ("stage3", 1050, 660, 3.0)] {
-        let mut s = Small::new(
+        let mut s = Chart::new(
             "Half-space response |H(a, ω)|² (eq. 13)",
             "Frequency (Hz)",
             "|H|² ((m/N)²)",
@@ -75,27 +68,28 @@ fn samples() -> Vec<(&'static str, u32, u32, Small)> {
         out.push((name, w, h, s));
     }
     // a legend inside in a free corner, then one moved above by a zigzag
-    let mut s = Small::new("", "Frequency (Hz)", "PSD", (1.0, 100.0));
+    let falling = || -> Vec<Line> {
+        [(1.0, BLUE), (2.0, ORANGE)]
+            .into_iter()
+            .map(|(k, c)| {
+                line(
+                    "falling",
+                    c,
+                    Dash::Long,
+                    2.0,
+                    (1..=100)
+                        .map(|f| (f as f64, k * 1e-9 / (f as f64).powi(2)))
+                        .collect(),
+                )
+            })
+            .collect()
+    };
+    let mut s = Chart::new("", "Frequency (Hz)", "PSD", (1.0, 100.0));
     s.legend = Legend::Inside;
-    for (k, c) in [(1.0, BLUE), (2.0, ORANGE)] {
-        s.lines.push(line(
-            "falling",
-            c,
-            Dash::Long,
-            2.0,
-            (1..=100)
-                .map(|f| (f as f64, k * 1e-9 / (f as f64).powi(2)))
-                .collect(),
-        ));
-    }
-    let mut z = Small::new("", "Frequency (Hz)", "PSD", (1.0, 100.0));
+    s.lines = falling();
+    let mut z = Chart::new("", "Frequency (Hz)", "PSD", (1.0, 100.0));
     z.legend = Legend::Inside;
-    z.lines = std::mem::take(&mut s.lines);
-    s.lines = z
-        .lines
-        .iter()
-        .map(|l| line(&l.label, l.color, l.dash, l.width, l.points.clone()))
-        .collect();
+    z.lines = falling();
     z.lines.push(line(
         "zigzag",
         GREEN,
@@ -108,7 +102,7 @@ fn samples() -> Vec<(&'static str, u32, u32, Small)> {
     out.push(("inside", 760, 480, s));
     out.push(("zigzag", 760, 480, z));
     // marker labels in rows on a linear x axis
-    let mut s = Small::new(
+    let mut s = Chart::new(
         "Integrand at f = 1.9 Hz",
         "γ (rad/m)",
         "Integrand (log scale)",
@@ -144,7 +138,7 @@ fn samples() -> Vec<(&'static str, u32, u32, Small)> {
     }
     out.push(("markers", 2340, 780, s));
     // bars and criteria, the legend above carrying the "below" entry
-    let mut b = Small::new(
+    let mut b = Chart::new(
         "Band RMS velocity",
         "Band centre frequency (Hz)",
         "RMS (m/s)",
@@ -168,7 +162,7 @@ fn samples() -> Vec<(&'static str, u32, u32, Small)> {
     }
     out.push(("bars", 580, 362, b));
     // a linear plot with a faint band, a fill, a line above the range and a wrapped title
-    let mut c = Small::new(
+    let mut c = Chart::new(
         "Coherence of each pair of stations against frequency, with the analysis band shaded",
         "Frequency (Hz)",
         "Coherence γ² of the pair, a long description that wraps",
@@ -214,8 +208,8 @@ fn samples() -> Vec<(&'static str, u32, u32, Small)> {
     });
     out.push(("linear", 640, 400, c));
     // an empty plot, and a plot too small for its texts
-    out.push(("empty", 300, 200, Small::new("", "x", "y", (1.0, 10.0))));
-    let mut t = Small::new("Tiny", "Frequency (Hz)", "y", (1.0, 1000.0));
+    out.push(("empty", 300, 200, Chart::new("", "x", "y", (1.0, 10.0))));
+    let mut t = Chart::new("Tiny", "Frequency (Hz)", "y", (1.0, 1000.0));
     t.lines
         .push(line("a", BLUE, Dash::Dashed, 1.0, curve(20, |f| f)));
     out.push(("tiny", 90, 60, t));
@@ -230,7 +224,7 @@ fn strips() -> Record {
     let (top, bottom) = root.split_vertically(200);
     let mut plots = Vec::new();
     for (k, area) in [top, bottom].into_iter().enumerate() {
-        let mut p = Small::new("", if k == 1 { "Time (s)" } else { "" }, "", (0.0, 10.0));
+        let mut p = Chart::new("", if k == 1 { "Time (s)" } else { "" }, "", (0.0, 10.0));
         p.x_log = false;
         p.y_log = false;
         p.y_fixed = Some((-1e-3 * (k + 1) as f64, 1e-3 * (k + 1) as f64));
@@ -250,77 +244,42 @@ fn strips() -> Record {
         .iter()
         .map(|(a, p)| layout_on(a, p).unwrap().plot.x0)
         .fold(0.0, f64::max);
-    let mut plans = Vec::new();
+    let mut layouts = Vec::new();
     for (area, mut p) in plots {
         p.min_left = left;
-        plans.push(draw_on(&area, &p).unwrap());
+        layouts.push(draw_on(&area, &p).unwrap());
     }
     root.present().unwrap();
-    r.push(format!("{plans:?}"));
-    if let Ok(dir) = std::env::var("GROUNDVIB_CALLS_DIR") {
-        std::fs::write(format!("{dir}/strips.txt"), r.text()).unwrap();
-    }
+    r.keep("strips", &layouts).unwrap();
     r
 }
 
-fn psd(db: bool, stale: bool) -> Small {
-    let pts = curve(300, |f| 1e-9 / (1.0 + (f / 8.0).powi(4)));
-    let c = Curve {
-        frequency_hz: pts.iter().map(|p| p.0).collect(),
-        psd: pts.iter().map(|p| p.1).collect(),
-        unit: "(m/s^2)^2/Hz".into(),
-        quantity: Quantity::Acceleration,
-        convention: Convention::OneSidedHz,
-        evaluations: vec![0; pts.len()],
-        converged: true,
-        cell_averaged: false,
-    };
-    let extra = vec![
-        Series {
-            label: "station 1".into(),
-            color: plot::station_color(0),
-            dash: Dash::Solid,
-            role: Role::Measured,
-            distance_m: 10.0,
-            points: pts.iter().map(|p| (p.0, p.1 * 0.7)).collect(),
-        },
-        Series {
-            label: "pin 1".into(),
-            color: LINE_STYLES[2].0,
-            dash: LINE_STYLES[2].1,
-            role: Role::Pin,
-            distance_m: 10.0,
-            points: pts.iter().map(|p| (p.0, p.1 * 3.0)).collect(),
-        },
-    ];
-    let band = Band {
-        label: "p10–p90".into(),
-        p50_label: "p50".into(),
-        stale,
-        points: pts
-            .iter()
-            .map(|p| (p.0, p.1 * 0.5, p.1 * 1.1, p.1 * 2.0))
-            .collect(),
-    };
-    let o = Options {
-        db,
-        dpr: 2.0,
-        ..Options::default()
-    };
-    plot::chart(&c, "model at a = 10 m", &extra, Some(&band), &o).unwrap()
-}
+/// The digest of each chart's calls, as drawn before the split.
+const DIGESTS: [(&str, u64); 10] = [
+    ("stage1", 0x7a98_2caa_d167_18af),
+    ("stage3", 0x71c6_0f57_e09a_0356),
+    ("inside", 0x2f32_bc24_137a_9313),
+    ("zigzag", 0x885a_a4ae_26f8_e6ca),
+    ("markers", 0x1fc5_9259_57b8_9a69),
+    ("bars", 0xbc7f_c354_d69a_1efd),
+    ("linear", 0x9e22_eb1b_8551_6629),
+    ("empty", 0xa82b_7f55_912d_480b),
+    ("tiny", 0xa209_d56d_ca89_f44a),
+    ("strips", 0x4ff3_d312_6842_bc93),
+];
 
 #[test]
 fn every_kind_of_chart_draws_as_recorded() {
-    let mut digests = Vec::new();
-    let mut all = samples();
-    all.push(("psd_log", 1400, 800, psd(false, false)));
-    all.push(("psd_db", 1400, 800, psd(true, true)));
-    for (name, w, h, s) in &all {
-        digests.push((name.to_string(), log(name, *w, *h, s).digest()));
-    }
-    digests.push(("strips".into(), strips().digest()));
-    for (n, d) in &digests {
-        println!("{n} {d:#018x}");
-    }
+    let mut drawn: Vec<(String, u64)> = samples()
+        .iter()
+        .map(|(name, w, h, s)| (name.to_string(), log(name, *w, *h, s).digest()))
+        .collect();
+    drawn.push(("strips".into(), strips().digest()));
+    let expected: Vec<(String, u64)> = DIGESTS.iter().map(|(n, d)| (n.to_string(), *d)).collect();
+    let shown = |v: &[(String, u64)]| -> Vec<String> {
+        v.iter()
+            .map(|(n, d)| format!("(\"{n}\", {d:#018x})"))
+            .collect()
+    };
+    assert_eq!(shown(&drawn), shown(&expected));
 }

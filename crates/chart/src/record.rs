@@ -11,6 +11,8 @@ use std::cell::RefCell;
 use std::fmt::Write;
 use std::rc::Rc;
 
+use crate::{Chart, Layout};
+
 /// The recording backend: its pixel size and the calls so far, shared by its clones (a
 /// drawing area takes the backend it draws on: a clone kept outside reads the calls).
 #[derive(Debug, Clone, Default)]
@@ -42,20 +44,43 @@ impl Record {
         }
     }
 
+    /// What `chart` draws on a whole `w`×`h` canvas ([`crate::draw`]), and the layout drawn.
+    pub fn chart(chart: &Chart, w: u32, h: u32) -> Result<(Self, Layout), String> {
+        let r = Self::new(w, h);
+        let p = crate::draw(r.clone(), chart)?;
+        Ok((r, p))
+    }
+
+    /// Write the calls and then `layout` (its `Debug` text) to `$GROUNDVIB_CALLS_DIR/name.txt`
+    /// when that variable is set: to compare what a change draws, line by line, with what was
+    /// drawn before it.
+    pub fn keep(&self, name: &str, layout: &impl std::fmt::Debug) -> std::io::Result<()> {
+        if let Some(dir) = std::env::var_os("GROUNDVIB_CALLS_DIR") {
+            let dir = std::path::PathBuf::from(dir);
+            std::fs::create_dir_all(&dir)?;
+            std::fs::write(
+                dir.join(format!("{name}.txt")),
+                format!("{}\n{layout:?}", self.text()),
+            )?;
+        }
+        Ok(())
+    }
+
     /// The calls as one text, a line each.
     pub fn text(&self) -> String {
         self.calls.borrow().join("\n")
     }
 
-    /// A 64-bit FNV-1a digest of [`Record::text`].
+    /// A 64-bit FNV-1a digest of [`Record::text`] (pixel positions are whole numbers: it
+    /// changes only when what is drawn changes, unless a position rounds the other way on a
+    /// platform whose `ln` and `powf` differ in the last bit).
     pub fn digest(&self) -> u64 {
         self.text().bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| {
             (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
         })
     }
 
-    /// Add a line to the record (e.g. the layout drawn).
-    pub fn push(&self, call: String) {
+    fn push(&self, call: String) {
         self.calls.borrow_mut().push(call);
     }
 }
