@@ -1,4 +1,4 @@
-// groundvib explorer: the worker of the decision panels (issue 14): the groundvib-assess wasm
+// groundvib explorer: the worker of the decision panels (issue 14): the groundvib-wasm-assess wasm
 // module (crates/wasm-assess), started when a panel is first used. A module worker from the
 // page's own origin (CSP script-src 'self'), listed as a Trunk copy-file in web/index.html;
 // its side of the calls is web/worker-serve.js, the page's web/worker-rpc.js. Calls:
@@ -10,10 +10,10 @@
 // mix, its streams, whose total the statistics and the summary describe); every call carries
 // it, so calls may come in any order. The page (web/decide.js) starts one worker for the
 // solver and one for the rest, and drops answers that a newer request has overtaken.
-import init, { Assess, solve_criterion } from "./groundvib-assess.js";
+import init, { Assess, solve_criterion } from "./groundvib-wasm-assess.js";
 import { serve, withTransfer } from "./worker-serve.js";
 
-const ready = init({ module_or_path: new URL("./groundvib-assess_bg.wasm", import.meta.url) });
+const ready = init({ module_or_path: new URL("./groundvib-wasm-assess_bg.wasm", import.meta.url) });
 let assess = null;
 
 function setState(s) {

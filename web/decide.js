@@ -1,5 +1,5 @@
 // groundvib explorer: from the spectrum to a decision (issue 14). DOM wiring only; the
-// physics is the engine's, through the groundvib-assess wasm module, which runs in module
+// physics is the engine's, through the groundvib-wasm-assess wasm module, which runs in module
 // workers (web/decide-worker.js) started when a panel is first used, so that neither its
 // download nor its computing holds the page's first plot or thread:
 //   * the "Time statistics" panel: the spectral moments, Rice's rates, Davenport's expected

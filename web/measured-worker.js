@@ -1,15 +1,15 @@
-// The measured-data worker: the groundvib-measured wasm module (crates/wasm-measured), loaded
+// The measured-data worker: the groundvib-wasm-measured wasm module (crates/wasm-measured), loaded
 // with the first file. The worker reads the file itself, in 1 MiB chunks, telling the page
 // its progress; it holds the table, runs the site analysis and the fit, and draws the
 // panel's plots on OffscreenCanvases (the page shows them as ImageBitmaps). None of it runs
 // on the page's thread. Cancel is the page's worker.terminate(): a long analysis stops at
 // once, wherever it is.
-import init, { MeasuredReader } from "./groundvib-measured.js";
+import init, { MeasuredReader } from "./groundvib-wasm-measured.js";
 import { serve, withTransfer } from "./worker-serve.js";
 
 const CHUNK = 1 << 20; // bytes per push into the reader
 
-const ready = init({ module_or_path: new URL("./groundvib-measured_bg.wasm", import.meta.url) });
+const ready = init({ module_or_path: new URL("./groundvib-wasm-measured_bg.wasm", import.meta.url) });
 let measured = null;
 
 function held() {

@@ -1,5 +1,5 @@
 // groundvib "Measured data" panel: DOM wiring only. Reading, analysis, fit and drawing are in
-// the groundvib-measured wasm module (crates/wasm-measured), which runs in its own worker
+// the groundvib-wasm-measured wasm module (crates/wasm-measured), which runs in its own worker
 // (web/measured-worker.js), started with the first file: the worker reads the file in
 // chunks (the page shows the progress) and answers the panel's calls; the plots come back as
 // ImageBitmaps. The file never leaves the browser. Cancel stops the worker at once (a read

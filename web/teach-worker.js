@@ -1,13 +1,13 @@
-// The teaching panels' worker: the groundvib-teach wasm module (crates/wasm-teach), loaded
+// The teaching panels' worker: the groundvib-wasm-teach wasm module (crates/wasm-teach), loaded
 // when a panel is first opened. It draws each panel on OffscreenCanvases and hands the page
 // ImageBitmaps (transferred, not copied), so that neither the panels' computing (the
 // integrand, the band RMS against distance, the random record and its Welch PSD) nor their
 // drawing runs on the page's thread. Every call carries the state it draws (the parameters,
 // the options and the main curve as drawn), so calls may come in any order.
-import init, { Teach } from "./groundvib-teach.js";
+import init, { Teach } from "./groundvib-wasm-teach.js";
 import { serve, withTransfer } from "./worker-serve.js";
 
-const ready = init({ module_or_path: new URL("./groundvib-teach_bg.wasm", import.meta.url) });
+const ready = init({ module_or_path: new URL("./groundvib-wasm-teach_bg.wasm", import.meta.url) });
 let teach = null;
 
 function setState(s) {

@@ -1,6 +1,6 @@
 // groundvib explorer: the teaching and what-if panels (DOM wiring only; the physics and the
 // plots are in the wasm modules). The panels' plots are computed and drawn in their own
-// worker (web/teach-worker.js, the groundvib-teach module, started when a panel is first
+// worker (web/teach-worker.js, the groundvib-wasm-teach module, started when a panel is first
 // opened), which hands back ImageBitmaps: after each drawing of the main plot the open
 // panels are asked for (only the newest state: a request made while one runs replaces the
 // one held back), and each is shown when it comes. Closed panels compute nothing. The

@@ -1,6 +1,6 @@
 // groundvib explorer: the worker of the uncertainty panels (issue 15), off the page's thread.
 // A module worker from the page's own origin (CSP script-src 'self'), listed as a Trunk
-// copy-file in web/index.html; it starts its own instance of the groundvib-assess wasm module
+// copy-file in web/index.html; it starts its own instance of the groundvib-wasm-assess wasm module
 // (crates/wasm-assess), fetched when the panel is first used. Messages:
 //   {id, kind: "sensitivities" | "band", params, railway, request} → {id, result} or
 //     {id, error: {message, key}};
@@ -13,9 +13,9 @@
 //     then {id, done: true}; an error ends it.
 // The page (web/uncertain.js) drops answers that a newer request has overtaken and ends a
 // worker busy with stale work (or a cancelled simulation) by terminating it.
-import init, { sensitivities, uncertainty_band, simulate_batch, draw_simulation, periodogram_chi2_band } from "./groundvib-assess.js";
+import init, { sensitivities, uncertainty_band, simulate_batch, draw_simulation, periodogram_chi2_band } from "./groundvib-wasm-assess.js";
 
-const ready = init({ module_or_path: new URL("./groundvib-assess_bg.wasm", import.meta.url) });
+const ready = init({ module_or_path: new URL("./groundvib-wasm-assess_bg.wasm", import.meta.url) });
 const errorOf = (err) => ({ message: err && err.message ? err.message : String(err), key: err && err.key ? err.key : "" });
 
 /**

@@ -1,4 +1,4 @@
-//! # groundvib-assess
+//! # groundvib-wasm-assess
 //!
 //! The browser module of the explorer's decision and uncertainty panels, loaded when one of
 //! them is first opened (the page's first plot does not wait for it):

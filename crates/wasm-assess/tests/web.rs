@@ -7,8 +7,10 @@
 #[path = "../../wasm-shared/tests/support/mod.rs"]
 mod support;
 
-use groundvib_assess::{sensitivities, simulate_batch, solve_criterion, uncertainty_band, Assess};
 use groundvib_wasm::Explorer;
+use groundvib_wasm_assess::{
+    sensitivities, simulate_batch, solve_criterion, uncertainty_band, Assess,
+};
 use support::*;
 use wasm_bindgen::JsValue;
 use wasm_bindgen_test::*;

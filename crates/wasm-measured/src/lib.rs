@@ -1,4 +1,4 @@
-//! # groundvib-measured
+//! # groundvib-wasm-measured
 //!
 //! Measured data, a wasm module of its own, loaded with the first file and run in a Web
 //! Worker: the user's own records or spectra, read in chunks (the worker reads the file),

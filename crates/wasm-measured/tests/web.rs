@@ -15,7 +15,7 @@ wasm_bindgen_test_configure!(run_in_browser);
 
 use groundvib_engine::tolerances::TEST_STORED_CURVE_REL;
 use groundvib_engine::{Convention, Model, Params, Quantity};
-use groundvib_measured::{Measured, MeasuredReader};
+use groundvib_wasm_measured::{Measured, MeasuredReader};
 
 const SPECTRA: &[u8] = include_bytes!("../../../tests/data/records/site_spectra.csv");
 

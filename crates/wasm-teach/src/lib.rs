@@ -1,4 +1,4 @@
-//! # groundvib-teach
+//! # groundvib-wasm-teach
 //!
 //! The teaching panels of the explorer, a wasm module of its own, loaded when a panel is
 //! first opened and run in a Web Worker: the stages of the chain (eqs. 7, 9, 10, 13 and

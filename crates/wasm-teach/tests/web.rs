@@ -6,8 +6,8 @@
 
 use groundvib_engine::analysis::Record;
 use groundvib_engine::synthesis::to_wav;
-use groundvib_teach::Teach;
 use groundvib_wasm::Explorer;
+use groundvib_wasm_teach::Teach;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::*;

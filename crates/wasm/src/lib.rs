@@ -23,8 +23,8 @@
 //! const summary = ex.show(params, options, results);
 //! ```
 //!
-//! The teaching panels and the measured data are other modules (`groundvib-teach`,
-//! `groundvib-measured`), loaded when first used, each in its own worker; what they hand the
+//! The teaching panels and the measured data are other modules (`groundvib-wasm-teach`,
+//! `groundvib-wasm-measured`), loaded when first used, each in its own worker; what they hand the
 //! plot (a station's PSD, a record's Welch PSD) comes back as data
 //! ([`Explorer::set_measured`], [`Explorer::set_record`]).
 
