@@ -380,11 +380,7 @@ pub fn crossings(pieces: &[Vec<Vec<(f64, f64)>>], r: &Rect) -> usize {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// A text measure like a sans-serif font's: 0.58 em per character, 1.15 em high.
-    fn measure(t: &str, size: f64) -> (f64, f64) {
-        (0.58 * size * t.chars().count() as f64, 1.15 * size)
-    }
+    use crate::fixtures::measure;
 
     #[test]
     fn close_marker_labels_do_not_overlap_and_stay_inside() {

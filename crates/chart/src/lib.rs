@@ -27,6 +27,8 @@
 
 #![forbid(unsafe_code)]
 
+#[cfg(test)]
+mod fixtures;
 pub mod geometry;
 pub mod layout;
 pub mod palette;

@@ -442,3 +442,6 @@ impl<DB: DrawingBackend> Pen<'_, DB> {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests;

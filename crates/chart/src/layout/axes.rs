@@ -30,23 +30,15 @@ fn ticks_of(a: Scale, n: usize) -> Vec<Tick> {
 /// The room below the plot area: the x tick labels and the x description (a half padding
 /// for a plot without them).
 pub(super) fn bottom(cx: &Cx<'_>) -> f64 {
-    let Cx {
-        s,
-        measure,
-        font,
-        pad,
-        gap,
-        tick_len,
-        line_h,
-        ..
-    } = *cx;
-    let x_desc_h = measure(&s.x_desc, font).1;
+    let (s, pad, gap) = (cx.s, cx.pad, cx.gap);
+    let x_desc_h = (cx.measure)(&s.x_desc, cx.font).1;
+    // the same sums in the same order as ever (a float sum depends on its order)
     if !s.x_labels {
         pad / 2.0
     } else if s.x_desc.is_empty() {
-        pad + line_h + tick_len + gap
+        pad + cx.line_h + cx.tick_len + gap
     } else {
-        pad + x_desc_h + gap + line_h + tick_len + gap
+        pad + x_desc_h + gap + cx.line_h + cx.tick_len + gap
     }
 }
 
