@@ -440,7 +440,7 @@ mod tests {
     }
 
     /// The PSD plot's drawing calls, as recorded before the chart module was split (issue 24;
-    /// see `crates/chart/tests/drawn.rs`), on log axes and in dB with a stale band.
+    /// see `crates/chart/src/render/tests.rs`), on log axes and in dB with a stale band.
     #[test]
     fn the_psd_plot_draws_as_recorded() {
         for (name, db, stale, digest) in [
