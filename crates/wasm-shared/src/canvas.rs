@@ -1,11 +1,15 @@
 //! A `plotters` backend on a canvas's 2-D context: a page's `<canvas>` or an `OffscreenCanvas`
-//! (in a Web Worker, whose drawing the page shows as an `ImageBitmap`).
+//! (in a Web Worker, whose drawing the page shows as an `ImageBitmap`), and a chart drawn on
+//! one ([`draw`]).
 //!
 //! Text is measured with the context's own `measureText` (`plotters`' web font code appends a
 //! `<span>` to the page and reads its `offsetHeight`: a forced layout per tick label, and no
 //! page at all in a worker). The context's state (colours, line width, font, alignment) is
 //! set only when it changes: every setter is a call into JS with a string to decode.
 
+use groundvib_chart::{Chart, Layout};
+use plotters::coord::Shift;
+use plotters::drawing::DrawingArea;
 use plotters_backend::text_anchor::{HPos, VPos};
 use plotters_backend::{
     BackendColor, BackendCoord, BackendStyle, BackendTextStyle, DrawingBackend, DrawingErrorKind,
@@ -35,13 +39,6 @@ pub trait Surface {
     /// The 2-D context (an `OffscreenCanvasRenderingContext2D` has the same methods and is
     /// used through the same binding) and the pixel size; `None` without a 2-D context.
     fn context_2d(&self) -> Option<(CanvasRenderingContext2d, u32, u32)>;
-
-    /// Whether the drawing is only laid out, not drawn: text is measured on the context and
-    /// every shape and text is placed, but nothing is painted (the core explorer's canvas
-    /// after `Explorer.stop_painting`).
-    fn dry(&self) -> bool {
-        false
-    }
 }
 
 impl Surface for HtmlCanvasElement {
@@ -56,6 +53,15 @@ impl Surface for OffscreenCanvas {
         let c = self.get_context("2d").ok()??;
         Some((c.unchecked_into(), self.width(), self.height()))
     }
+}
+
+/// A drawing area on a canvas.
+pub type Area = DrawingArea<Canvas2d, Shift>;
+
+/// Draw `chart` on `canvas` (whose pixel size the caller has set); returns the layout drawn.
+pub fn draw(canvas: &impl Surface, chart: &Chart) -> Result<Layout, String> {
+    let backend = Canvas2d::new(canvas).ok_or("no 2-D context on the canvas")?;
+    groundvib_chart::draw(backend, chart)
 }
 
 /// A drawing error: the JS exception's text.
@@ -95,8 +101,6 @@ pub struct Canvas2d {
     context: CanvasRenderingContext2d,
     size: (u32, u32),
     set: Set,
-    /// Lay out only, paint nothing ([`Surface::dry`]).
-    dry: bool,
 }
 
 fn css(color: BackendColor) -> String {
@@ -112,14 +116,12 @@ impl Canvas2d {
             context,
             size: (w, h),
             set: Set::default(),
-            dry: surface.dry(),
         })
     }
 
-    /// Whether a shape or text of `color` is painted: not on a dry surface ([`Surface::dry`]:
-    /// laid out only), nor when fully transparent.
-    fn paints(&self, color: BackendColor) -> bool {
-        !self.dry && color.alpha != 0.0
+    /// Whether a shape or text of `color` is painted: not when fully transparent.
+    fn paints(color: BackendColor) -> bool {
+        color.alpha != 0.0
     }
 
     fn fill(&mut self, color: BackendColor) {
@@ -198,7 +200,7 @@ impl DrawingBackend for Canvas2d {
     }
 
     fn draw_pixel(&mut self, point: BackendCoord, color: BackendColor) -> Result<(), Failure> {
-        if !self.paints(color) {
+        if !Self::paints(color) {
             return Ok(());
         }
         self.fill(color);
@@ -213,7 +215,7 @@ impl DrawingBackend for Canvas2d {
         to: BackendCoord,
         style: &S,
     ) -> Result<(), Failure> {
-        if !self.paints(style.color()) {
+        if !Self::paints(style.color()) {
             return Ok(());
         }
         let (a, b) = sharp(from, to);
@@ -232,7 +234,7 @@ impl DrawingBackend for Canvas2d {
         style: &S,
         fill: bool,
     ) -> Result<(), Failure> {
-        if !self.paints(style.color()) {
+        if !Self::paints(style.color()) {
             return Ok(());
         }
         let (x, y) = (f64::from(upper_left.0), f64::from(upper_left.1));
@@ -253,7 +255,7 @@ impl DrawingBackend for Canvas2d {
         path: I,
         style: &S,
     ) -> Result<(), Failure> {
-        if !self.paints(style.color()) {
+        if !Self::paints(style.color()) {
             return Ok(());
         }
         let mut path = path.into_iter();
@@ -274,7 +276,7 @@ impl DrawingBackend for Canvas2d {
         vert: I,
         style: &S,
     ) -> Result<(), Failure> {
-        if !self.paints(style.color()) {
+        if !Self::paints(style.color()) {
             return Ok(());
         }
         let mut path = vert.into_iter();
@@ -298,7 +300,7 @@ impl DrawingBackend for Canvas2d {
         style: &S,
         fill: bool,
     ) -> Result<(), Failure> {
-        if !self.paints(style.color()) {
+        if !Self::paints(style.color()) {
             return Ok(());
         }
         if fill {
@@ -331,7 +333,7 @@ impl DrawingBackend for Canvas2d {
         pos: BackendCoord,
     ) -> Result<(), Failure> {
         let color = style.color();
-        if !self.paints(color) {
+        if !Self::paints(color) {
             return Ok(());
         }
         let (mut x, mut y) = (f64::from(pos.0), f64::from(pos.1));

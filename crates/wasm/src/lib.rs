@@ -22,7 +22,7 @@
 //! ```
 //!
 //! [`render`] does all three on the calling thread. The teaching panels and the measured
-//! data are other modules (`groundvib-teach`, `groundvib-measured`), loaded when first used,
+//! data are other modules (`groundvib-wasm-teach`, `groundvib-wasm-measured`), loaded when first used,
 //! each in its own worker; what they hand the plot (a station's PSD, a record's Welch PSD, a
 //! percentile band) comes back as data, into the scene.
 
@@ -44,7 +44,7 @@ use groundvib_engine::Curve;
 use groundvib_wasm_shared::canvas::Surface;
 use groundvib_wasm_shared::convert::{self, to_js_error};
 use groundvib_wasm_shared::measured_options::MeasuredDefaults;
-use groundvib_wasm_shared::plot;
+use groundvib_wasm_shared::psd_plot;
 use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
@@ -345,7 +345,7 @@ pub fn render(canvas: JsValue, scene: JsValue) -> Result<JsValue, JsValue> {
 /// The fields of a layout that [`probe`] and [`band_at`] read.
 #[derive(Deserialize)]
 struct Drawn {
-    frame: plot::Frame,
+    frame: psd_plot::Frame,
     curve: DrawnCurve,
     #[serde(default)]
     band: Option<band::BandDrawn>,

@@ -25,6 +25,8 @@
 //!
 //! Every field but `params` may be left out. An unknown field is refused by name.
 
+use groundvib_chart::palette::station_color;
+use groundvib_chart::Dash;
 use groundvib_engine::format::sig4;
 use groundvib_engine::mix::{Mix, StreamSpec, MAX_STREAMS};
 use groundvib_engine::railway::RailwayConfig;
@@ -35,8 +37,7 @@ use groundvib_wasm_shared::convert::{
 };
 use groundvib_wasm_shared::mix::specs_from_js;
 use groundvib_wasm_shared::overlay::OverlayStation;
-use groundvib_wasm_shared::plot::{self, LegendEntry, Role, Series};
-use groundvib_wasm_shared::small::Dash;
+use groundvib_wasm_shared::psd_plot::{self, LegendEntry, Role, Series};
 use groundvib_wasm_shared::Options;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
@@ -311,7 +312,7 @@ impl Scene {
         }
         let (f0, f1) = (f[0], f[f.len() - 1]);
         for (i, s) in self.stations.iter().enumerate() {
-            let color = plot::station_color(s.column);
+            let color = station_color(s.column);
             let points: Vec<(f64, f64)> = s
                 .frequency_hz
                 .iter()
@@ -343,7 +344,7 @@ impl Scene {
                 dash: Dash::Dashed,
                 role: Role::Prediction,
                 distance_m: s.distance_m,
-                points: plot::positive_points(c),
+                points: psd_plot::positive_points(c),
             });
         }
         extra
@@ -356,7 +357,7 @@ pub(crate) struct Composed {
     pub main_label: String,
     pub extra: Vec<Series>,
     pub legend: Vec<LegendEntry>,
-    pub band: Option<plot::Band>,
+    pub band: Option<psd_plot::Band>,
     pub summary: Summary,
 }
 
@@ -371,7 +372,7 @@ impl Composed {
         scene: &Scene,
         options: &Options,
     ) -> Result<Layout, JsValue> {
-        let frame = plot::draw(
+        let frame = psd_plot::draw(
             canvas,
             &self.curve,
             &self.main_label,
@@ -435,7 +436,7 @@ pub(crate) struct Layout {
     /// What the page shows beside the plot (its `legend` the plot's).
     summary: Summary,
     /// Where the plot area is and what its axes span (the crosshair's).
-    frame: plot::Frame,
+    frame: psd_plot::Frame,
     /// The main curve as drawn.
     curve: Curve,
     /// The extra lines as drawn, each with its legend entry.
