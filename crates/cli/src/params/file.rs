@@ -29,7 +29,8 @@ use groundvib_engine::traffic::MAX_AXLES_PER_VEHICLE;
 use groundvib_engine::{Convention, Error, Params, Quantity, RawParams};
 use serde_json::{Map, Value};
 
-use crate::cli::{Failure, QuantityArg, SpectrumArg};
+use crate::args::{QuantityArg, SpectrumArg};
+use crate::output::Failure;
 
 /// The key of a parameter file under which the page keeps its view.
 pub const VIEW_KEY: &str = "view";

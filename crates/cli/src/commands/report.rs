@@ -1,0 +1,59 @@
+//! `groundvib report`: a summary for a report (Markdown or JSON).
+
+use groundvib_engine::criteria::Criterion;
+use groundvib_engine::report::Report;
+use groundvib_engine::Error;
+
+use crate::args::{ReportArgs, ReportFormat};
+use crate::output::{pretty_json, Failure, Output};
+use crate::params::{self, criterion, Built, ASSESS_BAND_HZ};
+
+/// The criteria a report assesses when none are named: the page's defaults.
+const REPORT_CRITERIA: [&str; 2] = ["iso-perception", "fta-cat1"];
+
+/// `groundvib report`: the summary as Markdown or JSON.
+///
+/// # Errors
+/// [`Failure::Input`] naming the bad option, file, criterion, band or duration.
+pub fn run(a: &ReportArgs) -> Result<Output, Failure> {
+    let Built {
+        params,
+        config,
+        model,
+        mix,
+        ..
+    } = params::model(&a.model, a.mix.as_deref())?;
+    let ids: Vec<&str> = if a.criterion.is_empty() {
+        REPORT_CRITERIA.to_vec()
+    } else {
+        a.criterion.iter().map(String::as_str).collect()
+    };
+    let criteria: Vec<&Criterion> = ids
+        .iter()
+        .map(|id| criterion(id))
+        .collect::<Result<_, _>>()?;
+    let band = a.band.or(ASSESS_BAND_HZ);
+    // A mix: the report of its total (as the page's summary).
+    let report = match &mix {
+        Some(m) => Report::build_mix(m, &params, &criteria, band, a.duration),
+        None => Report::build(
+            &model,
+            &params,
+            config.as_ref(),
+            &criteria,
+            band,
+            a.duration,
+        ),
+    }
+    .map_err(|e| match e {
+        Error::InvalidOption { message, .. } => Failure::Input(format!("--duration: {message}")),
+        e => Failure::Input(format!("--fmin/--fmax: {e}")),
+    })?;
+    match a.format {
+        ReportFormat::Markdown => Ok(Output {
+            stdout: report.to_markdown(),
+            warnings: Vec::new(),
+        }),
+        ReportFormat::Json => pretty_json(&report),
+    }
+}
