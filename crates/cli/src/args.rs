@@ -1,6 +1,7 @@
 //! The command line as clap parses it: the subcommands and their options, and the option
-//! groups several subcommands flatten in ([`ParamArgs`], [`ModelArgs`], [`BandArgs`],
-//! [`WelchArgs`], [`SourceArgs`]).
+//! groups several subcommands flatten in ([`ParamArgs`], [`ModelArgs`], [`CriteriaArgs`],
+//! [`BandArgs`], [`DurationArgs`], [`WelchArgs`], [`SourceArgs`]). Where two commands word a
+//! shared option differently, the command's `mut_arg` gives its own help text.
 //!
 //! Nothing here is checked beyond what clap checks: [`crate::params`] turns the options into
 //! validated engine values, naming the option that is wrong.
@@ -145,13 +146,17 @@ pub enum ReportFormat {
 
 /// Options of `groundvib report`.
 #[derive(Debug, Args)]
+#[command(
+    mut_arg("criterion", |a| a.help("A criterion to assess (repeatable) [default: iso-perception and fta-cat1]")),
+    mut_arg("duration", |a| a.help("Duration of the time statistics, s")),
+)]
 pub struct ReportArgs {
     /// The model: parameters and, optionally, the railway.
     #[command(flatten)]
     pub model: ModelArgs,
-    /// A criterion to assess (repeatable) [default: iso-perception and fta-cat1].
-    #[arg(long, value_name = "ID")]
-    pub criterion: Vec<String>,
+    /// The criteria.
+    #[command(flatten)]
+    pub criteria: CriteriaArgs,
     /// A vehicle mix file, as for `psd --mix`: the report is of the streams' total. A
     /// parameter file's `view.mix` is used the same way; give one of them.
     #[arg(long, value_name = "FILE.json", conflicts_with = "railway")]
@@ -159,14 +164,9 @@ pub struct ReportArgs {
     /// The band of the assessment [default: 1 to 80 Hz, the criteria's range].
     #[command(flatten)]
     pub band: BandArgs,
-    /// Duration of the time statistics, s.
-    #[arg(
-        long,
-        value_name = "S",
-        default_value_t = 60.0,
-        allow_negative_numbers = true
-    )]
-    pub duration: f64,
+    /// The duration of the time statistics.
+    #[command(flatten)]
+    pub duration: DurationArgs,
     /// Output format.
     #[arg(long, value_enum, default_value_t = ReportFormat::Markdown)]
     pub format: ReportFormat,
@@ -178,11 +178,9 @@ pub struct BandsArgs {
     /// The model: parameters and, optionally, the railway.
     #[command(flatten)]
     pub model: ModelArgs,
-    /// A criterion to assess (repeatable): an id of the page's criteria panel, e.g.
-    /// `iso-perception`, `fta-cat1` or `vc-e`; an unknown id is refused with the list of the
-    /// known ones.
-    #[arg(long, value_name = "ID")]
-    pub criterion: Vec<String>,
+    /// The criteria.
+    #[command(flatten)]
+    pub criteria: CriteriaArgs,
     /// A vehicle mix file, as for `psd --mix`: the bands are of the streams' total (per band
     /// `√Σ rms²`). A parameter file's `view.mix` is used the same way; give one of them.
     #[arg(long, value_name = "FILE.json", conflicts_with = "railway")]
@@ -260,14 +258,9 @@ pub struct StatsArgs {
     /// The band [default: 0.5 to 100 Hz].
     #[command(flatten)]
     pub band: BandArgs,
-    /// Duration over which the expected maximum is taken, s.
-    #[arg(
-        long,
-        value_name = "S",
-        default_value_t = 60.0,
-        allow_negative_numbers = true
-    )]
-    pub duration: f64,
+    /// The duration over which the expected maximum is taken.
+    #[command(flatten)]
+    pub duration: DurationArgs,
     /// A level (in the quantity's unit) whose probability of being exceeded at least once in
     /// the duration is given as `exceedance_probability`.
     #[arg(long, value_name = "X", allow_negative_numbers = true)]
@@ -367,6 +360,31 @@ pub struct ModelArgs {
     /// Railway mode, as for `psd --railway`.
     #[arg(long, value_name = "KEY=VALUE,...", num_args = 0..=1, default_missing_value = "")]
     pub railway: Option<String>,
+}
+
+/// The criteria of an assessment, `--criterion ID` (repeatable), of `bands` and `report`
+/// (`solve` meets one: its `--criterion` is its own, required).
+#[derive(Debug, Args)]
+pub struct CriteriaArgs {
+    /// A criterion to assess (repeatable): an id of the page's criteria panel, e.g.
+    /// `iso-perception`, `fta-cat1` or `vc-e`; an unknown id is refused with the list of the
+    /// known ones.
+    #[arg(long, value_name = "ID")]
+    pub criterion: Vec<String>,
+}
+
+/// The duration of the time statistics, `--duration S`, of `stats` and `report` (`synth`'s
+/// `--duration` is its record's length, its own).
+#[derive(Debug, Args)]
+pub struct DurationArgs {
+    /// Duration over which the expected maximum is taken, s.
+    #[arg(
+        long,
+        value_name = "S",
+        default_value_t = 60.0,
+        allow_negative_numbers = true
+    )]
+    pub duration: f64,
 }
 
 /// A frequency band, `--fmin` and `--fmax`, whose defaults are the command's.

@@ -24,6 +24,7 @@ pub fn run(a: &BandsArgs) -> Result<Output, Failure> {
         ..
     } = params::model(&a.model, a.mix.as_deref())?;
     let criteria: Vec<&Criterion> = a
+        .criteria
         .criterion
         .iter()
         .map(|id| criterion(id))

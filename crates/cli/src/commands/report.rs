@@ -23,10 +23,10 @@ pub fn run(a: &ReportArgs) -> Result<Output, Failure> {
         mix,
         ..
     } = params::model(&a.model, a.mix.as_deref())?;
-    let ids: Vec<&str> = if a.criterion.is_empty() {
+    let ids: Vec<&str> = if a.criteria.criterion.is_empty() {
         REPORT_CRITERIA.to_vec()
     } else {
-        a.criterion.iter().map(String::as_str).collect()
+        a.criteria.criterion.iter().map(String::as_str).collect()
     };
     let criteria: Vec<&Criterion> = ids
         .iter()
@@ -35,14 +35,14 @@ pub fn run(a: &ReportArgs) -> Result<Output, Failure> {
     let band = a.band.or(ASSESS_BAND_HZ);
     // A mix: the report of its total (as the page's summary).
     let report = match &mix {
-        Some(m) => Report::build_mix(m, &params, &criteria, band, a.duration),
+        Some(m) => Report::build_mix(m, &params, &criteria, band, a.duration.duration),
         None => Report::build(
             &model,
             &params,
             config.as_ref(),
             &criteria,
             band,
-            a.duration,
+            a.duration.duration,
         ),
     }
     .map_err(|e| match e {

@@ -29,7 +29,7 @@ pub fn run(a: &StatsArgs) -> Result<Output, Failure> {
         None => model.moments(q, lo, hi),
     }
     .map_err(|e| Failure::Input(format!("--fmin/--fmax: {e}")))?;
-    let s = TimeStats::new(&moments, a.duration).map_err(|e| match e {
+    let s = TimeStats::new(&moments, a.duration.duration).map_err(|e| match e {
         Error::InvalidOption { message, .. } => Failure::Input(format!("--duration: {message}")),
         e => Failure::Input(format!("--fmin/--fmax: {e}")),
     })?;
