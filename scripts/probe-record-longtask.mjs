@@ -7,8 +7,10 @@
 // its handler, what], to name the answer behind a long task.
 // Each run opens the page afresh. The waits poll every 500 ms (not every animation frame,
 // which would add the probe's own work to the page's thread). Prints one JSON line per run:
-// {root, run, longTasks: [[start, ms]], frames: [{start, ms, blocking, scripts: [{ms,
-// invoker, source}]}], longest}, times relative to the choice of the file.
+// {root, run, longTasks: [[start, ms]], frames: [{start, ms, blocking, render, style,
+// scripts: [{ms, invoker, source}]}], longest}, times relative to the choice of the file;
+// a frame's `render` is its rendering (animation-frame callbacks, style, layout, paint) and
+// `style` the part from its style and layout on, ms.
 import { mkdtemp, rm, stat } from "node:fs/promises";
 import { createWriteStream } from "node:fs";
 import { tmpdir } from "node:os";
@@ -88,6 +90,8 @@ try {
             start: e.startTime,
             ms: e.duration,
             blocking: e.blockingDuration,
+            style: e.styleAndLayoutStart ? e.startTime + e.duration - e.styleAndLayoutStart : 0,
+            render: e.renderStart ? e.startTime + e.duration - e.renderStart : 0,
             scripts: e.scripts.map((x) => ({ ms: Math.round(x.duration), invoker: x.invoker, source: `${(x.sourceURL || "").split("/").pop()}:${x.sourceCharPosition}`, fn: x.sourceFunctionName })),
           });
         }
@@ -102,7 +106,7 @@ try {
     const w = await page.evaluate(() => window.__probe);
     const rel = (t) => Math.round(t - t0);
     const longTasks = w.long.filter(([t]) => t >= t0).map(([t, d]) => [rel(t), Math.round(d)]);
-    const frames = w.frames.filter((f) => f.start >= t0).map((f) => ({ ...f, start: rel(f.start), ms: Math.round(f.ms), blocking: Math.round(f.blocking) }));
+    const frames = w.frames.filter((f) => f.start >= t0).map((f) => ({ ...f, start: rel(f.start), ms: Math.round(f.ms), blocking: Math.round(f.blocking), style: Math.round(f.style), render: Math.round(f.render) }));
     const out = { root, run, bytes, longest: Math.max(0, ...longTasks.map(([, d]) => d)), longTasks, frames };
     if (trace) out.messages = (await page.evaluate(() => window.__messages)).filter(([t]) => t >= t0).map(([t, read, run, what]) => [rel(t), read, run, what]);
     console.log(JSON.stringify(out));

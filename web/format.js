@@ -27,6 +27,20 @@ export function megabytes(bytes) {
   return bytes < 1e6 ? `${(bytes / 1e3).toFixed(1)} kB` : `${(bytes / 1e6).toFixed(1)} MB`;
 }
 
+/**
+ * A whole number with its thousands grouped by commas, as English writes it ("400,000"), the
+ * text of `toLocaleString("en")` for whole numbers. Without the locale machinery: the first
+ * `toLocaleString` or `Intl.NumberFormat` on a thread loads its locale data, 25–100 ms on the
+ * 2-core test machine, one long task on the page's thread (issue 24).
+ */
+export function grouped(n) {
+  if (!Number.isSafeInteger(n)) return String(n);
+  const digits = String(Math.abs(n));
+  let out = digits.slice(0, ((digits.length - 1) % 3) + 1);
+  for (let i = out.length; i < digits.length; i += 3) out += `,${digits.slice(i, i + 3)}`;
+  return n < 0 ? `-${out}` : out;
+}
+
 /** The message of anything thrown. */
 export function messageOf(e) {
   return e && e.message ? e.message : String(e);

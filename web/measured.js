@@ -5,7 +5,7 @@
 // ImageBitmaps. The file never leaves the browser. Cancel stops the worker at once (a read
 // or an analysis); after a cancelled analysis the file is read again, in a new worker, when
 // it is next needed.
-import { fmt, megabytes, prettyUnit } from "./format.js";
+import { fmt, grouped, megabytes, prettyUnit } from "./format.js";
 import { drawnParams } from "./model.js";
 import { pixelRatio } from "./limits.js";
 import { blit, startWorker } from "./worker-rpc.js";
@@ -165,7 +165,7 @@ export function setupMeasured(wasm, page) {
     worker.onProgress = (p) => {
       if (gen !== generation) return;
       progress.value = p.bytes;
-      progressText.textContent = `${megabytes(p.bytes)} of ${megabytes(file.size)}, ${p.rows.toLocaleString("en")} rows`;
+      progressText.textContent = `${megabytes(p.bytes)} of ${megabytes(file.size)}, ${grouped(p.rows)} rows`;
     };
     progress.max = Math.max(1, file.size);
     progress.value = 0;
@@ -263,7 +263,7 @@ export function setupMeasured(wasm, page) {
     const ms = performance.now() - t0;
     section.dataset.loadMs = ms.toFixed(0);
     section.dataset.loadedAt = String(performance.now());
-    progressText.textContent = `Read ${megabytes(file.size)}, ${info.rows.toLocaleString("en")} rows in ${(ms / 1000).toFixed(2)} s.`;
+    progressText.textContent = `Read ${megabytes(file.size)}, ${grouped(info.rows)} rows in ${(ms / 1000).toFixed(2)} s.`;
     await nextFrame(); // show the table before drawing and analysing
     if (gen === generation) refresh();
   }
@@ -486,7 +486,7 @@ export function setupMeasured(wasm, page) {
       } else if (withDistance === 0) {
         summary.textContent = "Give the stations their distances from the road to analyse the records.";
       } else if (samples > AUTO_ANALYSE_SAMPLES && !force) {
-        summary.textContent = `${info.rows.toLocaleString("en")} samples per station: press “Analyse” to compute (it runs in the background; Cancel stops it).`;
+        summary.textContent = `${grouped(info.rows)} samples per station: press “Analyse” to compute (it runs in the background; Cancel stops it).`;
         analyseButton.classList.add("attention");
       } else {
         summary.textContent = "Analysing…";
@@ -566,7 +566,7 @@ export function setupMeasured(wasm, page) {
     pairsBlock.hidden = a.pairs.length === 0;
     constants.textContent =
       `ρ = ${fmt(a.rho)} kg/m³ (the model's soil density), F_RE = ${fmt(a.f_re)}; f_dom is the frequency of the largest PSD of the nearer station in ${fmt(a.band_hz[0])}–${fmt(a.band_hz[1])} Hz. ` +
-      `Welch: ${a.segment} samples per segment (Δf = ${fmt(a.frequency_resolution_hz)} Hz), ${a.averages} averages; ${a.samples.toLocaleString("en")} samples at ${fmt(a.sample_rate_hz)} Hz.`;
+      `Welch: ${a.segment} samples per segment (Δf = ${fmt(a.frequency_resolution_hz)} Hz), ${a.averages} averages; ${grouped(a.samples)} samples at ${fmt(a.sample_rate_hz)} Hz.`;
     for (const w of a.warnings) warningsList.appendChild(el("li", {}, w));
     const parts = a.pairs.map((p) => `${p.from} → ${p.to}: v = ${fmt(p.velocity_m_s)} m/s, d = ${fmt(p.attenuation_per_m)} 1/m`);
     summary.textContent = `Analysed ${a.channels.length} station${a.channels.length === 1 ? "" : "s"}. ${parts.join("; ")}${a.warnings.length ? ` (${a.warnings.length} warning${a.warnings.length === 1 ? "" : "s"})` : ""}`;
