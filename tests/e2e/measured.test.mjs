@@ -1,8 +1,10 @@
 // End-to-end test of the "Measured data" panel of the built page (dist/) in headless Chromium:
 // records and spectra read from disk and handed to the file input, the site analysis, the
-// overlay on the main plot, the fit and "Use in model", a bad file, and a large file read
-// without blocking the page. Writes target/e2e/measured.json (load time and the longest gap
-// between animation frames while reading) and target/e2e/measured.png.
+// overlay on the main plot, the fit and "Use in model", a bad file, a large file read
+// without blocking the page, and no long task of the page's code from choosing a 14.5 MB file
+// to its drawn analysis. Writes target/e2e/measured.json (load time and the longest gap
+// between animation frames while reading), measured-longtask.json (the long tasks of that
+// window) and target/e2e/measured.png.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { mkdtemp, rm, writeFile, stat } from "node:fs/promises";
@@ -299,6 +301,78 @@ test("a large file loads in chunks with the progress advancing and the page resp
   assert.equal(await page.inputValue("#measured-distance-2"), "70");
   assert.equal((await pairValues("velocity_m_s")).length, 2);
   await upload(SPECTRA); // leave memory to the small file again
+});
+
+/** The record file of scripts/bench-page.mjs: `rows` rows of three stations at 500 Hz (400 000: 14.5 MB). */
+async function writeRecords(path, rows) {
+  const out = createWriteStream(path);
+  const write = (s) => new Promise((ok) => (out.write(s) ? ok() : out.once("drain", ok)));
+  await write("time_s,a10m,a30m,a70m\n");
+  let seed = 12345;
+  const rnd = () => (seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648 - 0.5;
+  for (let i = 0; i < rows; ) {
+    let block = "";
+    for (let k = 0; k < 5000 && i < rows; k++, i++) {
+      const t = i / 500;
+      const s = Math.sin(2 * Math.PI * 8 * t) * 1e-3;
+      block += `${t.toFixed(3)},${(s + 2e-4 * rnd()).toExponential(3)},${(0.5 * s + 2e-4 * rnd()).toExponential(3)},${(0.2 * s + 2e-4 * rnd()).toExponential(3)}\n`;
+    }
+    await write(block);
+  }
+  await new Promise((ok) => out.end(ok));
+}
+
+// Issue 24: from choosing a 14.5 MB, 400 000-row record file to its drawn analysis, no task
+// of the page's own code over 50 ms on the page's thread. A fresh page (the first number
+// formatting, the first worker answers), watched by PerformanceObserver "longtask" and
+// "long-animation-frame"; "Analyse" is pressed from inside the page, so that the test
+// driver's own work on the page's thread (Playwright's click checks) stays out of the window.
+// A long task in which none of the page's scripts ran (the frame's rendering alone, or the
+// thread descheduled: on the loaded 2-core test machine such tasks of 54–75 ms came and went
+// with no script in them) is printed and written to the figure, not failed: the check is
+// the page's own code. Not a bound on how long the read or the analysis takes.
+test("a large record file: no long task of the page's code from choosing it to the drawn analysis", async () => {
+  const path = join(tmp, "records-400k.csv");
+  await writeRecords(path, 400_000);
+  const fresh = await openPage();
+  try {
+    const p = fresh.page;
+    await p.waitForTimeout(500); // the first plot's last tasks
+    const t0 = await p.evaluate(() => {
+      const w = { long: [], scripts: [] };
+      window.__longtasks = w;
+      new PerformanceObserver((l) => w.long.push(...l.getEntries().map((e) => [e.startTime, e.duration]))).observe({ type: "longtask" });
+      new PerformanceObserver((l) => {
+        for (const f of l.getEntries()) {
+          for (const x of f.scripts) w.scripts.push({ start: x.startTime, ms: x.duration, invoker: x.invoker, source: x.sourceURL, frame: f.duration, render: f.renderStart ? f.startTime + f.duration - f.renderStart : 0 });
+        }
+      }).observe({ type: "long-animation-frame" });
+      return performance.now();
+    });
+    await p.setInputFiles("#measured-file", path);
+    await p.waitForFunction(() => /press “Analyse”/.test(document.getElementById("measured-summary").textContent), null, { timeout: 300_000, polling: 500 });
+    await p.evaluate(() => document.getElementById("measured-analyse").click());
+    await p.waitForFunction(() => document.getElementById("measured").dataset.state === "analysed", null, { timeout: 300_000, polling: 500 });
+    await p.waitForTimeout(1000); // the overlay's redraw, the observers' last entries
+    const w = await p.evaluate(() => window.__longtasks);
+    const long = w.long.filter(([t]) => t >= t0).map(([start, ms]) => ({
+      start: Math.round(start - t0),
+      ms: Math.round(ms),
+      scripts: w.scripts.filter((x) => x.start >= start && x.start < start + ms).map((x) => ({ ms: Math.round(x.ms), invoker: x.invoker, source: x.source.split("/").pop() })),
+    }));
+    const pageCode = long.filter((t) => t.ms > 50 && t.scripts.length > 0);
+    await writeFile(figurePath("measured-longtask"), JSON.stringify({ rows: 400_000, long_tasks: long, note: "ms after choosing the file; scripts: the page's scripts that ran in the task (long-animation-frame)" }, null, 1));
+    console.log(`400 000-row file, choosing to drawn analysis: ${long.length} long task(s) ${JSON.stringify(long)}`);
+    assert.deepEqual(pageCode, [], "no main-thread task over 50 ms in which the page's code ran");
+    assert.equal(await p.inputValue("#measured-distance-2"), "70");
+    assert.equal(await p.$$eval("#measured-pairs tbody tr", (trs) => trs.length), 2, "the analysis is drawn");
+    assert.match(await p.textContent("#measured-progress-text"), /400,000 rows/);
+    assert.match(await p.textContent("#measured-constants"), /400,000 samples at 500 Hz/);
+    assert.deepEqual(fresh.consoleErrors, []);
+    assert.deepEqual(fresh.offOrigin, []);
+  } finally {
+    await fresh.close();
+  }
 });
 
 test("no console errors, no request off the origin", async () => {
