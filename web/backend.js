@@ -24,7 +24,7 @@
 // read its layout, and nothing lays the plot out again.
 import { poolSize } from "./pool.js";
 import { bindingStreams } from "./mix-link.js";
-import { sceneOf } from "./scene.js";
+import { planOf, sceneOf } from "./scene.js";
 
 /** A computed curve without its `part` and `id` (as the cache keeps it). */
 const curveOf = ({ psd, evaluations, converged }) => ({ psd, evaluations, converged });
@@ -102,7 +102,7 @@ export function explorerBackend({ wasm, canvas, pool = null, plotter = null, siz
   return {
     async compute({ state, points, dpr }) {
       const scene = sceneOf(state, { points, dpr });
-      const plan = wasm.plan(scene); // validates: throws a keyed Error
+      const plan = wasm.plan(planOf(scene)); // validates: throws a keyed Error
       const todo = plan.filter((it) => !cache.has(it.key));
       const cached = plan.filter((it) => cache.has(it.key)).map((it) => ({ part: it.part, id: it.id, ...cache.get(it.key) }));
       const onPool = Boolean(workers && poolReady);
@@ -202,17 +202,34 @@ export function plotView(wasm, backend) {
     const l = layout();
     return l ? fn(l) : none;
   };
+  // The layout carries its curves as typed arrays (a cheap post from the plot worker); the
+  // handle gives plain arrays, made once per drawing when first asked for.
+  let plain = { of: null, curve: null, overlay: null };
+  const plainOf = (l) => {
+    if (plain.of !== l) plain = { of: l, curve: null, overlay: null };
+    return plain;
+  };
+  const curveOf = (l) => {
+    const p = plainOf(l);
+    if (!p.curve) p.curve = { ...l.curve, frequency_hz: Array.from(l.curve.frequency_hz), psd: Array.from(l.curve.psd), evaluations: Array.from(l.curve.evaluations) };
+    return p.curve;
+  };
+  const overlayOf = (l) => {
+    const p = plainOf(l);
+    if (!p.overlay) p.overlay = l.overlay.map((o) => ({ ...o, frequency_hz: Array.from(o.frequency_hz), psd: Array.from(o.psd) }));
+    return p.overlay;
+  };
   return {
     /** The last drawing's layout ({summary, frame, curve, overlay, band, params, pins}) or null. */
     layout,
     /** The main curve as drawn ({frequency_hz, psd, unit, ...}) or null. */
-    curve: () => read((l) => l.curve, null),
+    curve: () => read(curveOf, null),
     /** The curve under device pixel column `x`: {frequency_hz, psd, db, shown, x, y} or null. */
     probe: (x) => read((l) => wasm.probe({ frame: l.frame, curve: l.curve }, x), null),
     /** The band under device pixel column `x`: {frequency_hz, y_p10, y_p50, y_p90, stale} or null. */
     band_at: (x) => read((l) => wasm.band_at({ frame: l.frame, curve: l.curve, band: l.band }, x), null),
     /** The extra lines as drawn: [{label, color, style, role, distance_m, frequency_hz, psd}]. */
-    overlay_curves: () => read((l) => l.overlay, []),
+    overlay_curves: () => read(overlayOf, []),
     /** The plot's legend ([] with the curve alone). */
     legend: () => read((l) => l.summary.legend, []),
     /** The drawn parameters (complete) or null. */

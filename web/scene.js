@@ -48,7 +48,14 @@ export function sceneOf(state, { points, dpr }) {
   };
 }
 
-/** `scene` drawn at another pixel ratio (the PNG export at 2× or 4×). */
-export function atRatio(scene, dpr) {
-  return { ...scene, options: { ...scene.options, dpr } };
+/**
+ * What plan() needs of `scene`: all but the record and the band (which add no curve to
+ * compute) and the stations' spectra (their distances are what it needs), so that the page's
+ * thread reads no large array on the way from an input to the plot worker; the plot worker
+ * reads and checks the whole scene when it draws.
+ */
+export function planOf(scene) {
+  if (!scene.record && !scene.band && scene.stations.length === 0) return scene;
+  const stations = scene.stations.map((s) => ({ ...s, frequency_hz: [], psd: [] }));
+  return { ...scene, record: null, band: null, stations };
 }

@@ -233,8 +233,8 @@ pub fn road_classes() -> JsValue {
     convert::to_js(&list)
 }
 
-/// A layout or a list of pins as JS: plain objects, and `null` (not `undefined`) for what is
-/// absent (a road pin's railway, no band).
+/// A list of pins as JS: plain objects, and `null` (not `undefined`) for what is absent (a
+/// road pin's railway).
 fn to_js_nulls<T: Serialize + ?Sized>(v: &T) -> JsValue {
     let ser = serde_wasm_bindgen::Serializer::new()
         .serialize_maps_as_objects(true)
@@ -320,7 +320,7 @@ pub fn draw(canvas: JsValue, scene: JsValue, results: js_sys::Array) -> Result<J
     let s = Scene::from_js(&scene)?;
     let composed = s.compose(s.computed(&results)?)?;
     let layout = composed.paint(&target, &s, &s.options)?;
-    Ok(to_js_nulls(&layout))
+    Ok(layout.to_js())
 }
 
 /// Compute and draw `scene` on `canvas` on the calling thread (as [`plan`], then
@@ -339,22 +339,16 @@ pub fn render(canvas: JsValue, scene: JsValue) -> Result<JsValue, JsValue> {
         computed.push((item, c));
     }
     let layout = s.compose(computed)?.paint(&target, &s, &s.options)?;
-    Ok(to_js_nulls(&layout))
+    Ok(layout.to_js())
 }
 
-/// The fields of a layout that [`probe`] and [`band_at`] read.
+/// The fields of a layout that [`probe`] and [`band_at`] read (the curve's values are typed
+/// arrays, read by [`numbers`]).
 #[derive(Deserialize)]
 struct Drawn {
     frame: psd_plot::Frame,
-    curve: DrawnCurve,
     #[serde(default)]
     band: Option<band::BandDrawn>,
-}
-
-#[derive(Deserialize)]
-struct DrawnCurve {
-    frequency_hz: Vec<f64>,
-    psd: Vec<f64>,
 }
 
 impl Drawn {
@@ -364,6 +358,17 @@ impl Drawn {
         }
         serde_wasm_bindgen::from_value(layout.clone()).ok()
     }
+}
+
+/// The numbers of a `Float64Array` or of an array of numbers (`None` for anything else).
+fn numbers(v: &JsValue) -> Option<Vec<f64>> {
+    if let Some(a) = v.dyn_ref::<js_sys::Float64Array>() {
+        return Some(a.to_vec());
+    }
+    if !js_sys::Array::is_array(v) {
+        return None;
+    }
+    js_sys::Array::from(v).iter().map(|x| x.as_f64()).collect()
 }
 
 /// The curve of a drawing's `layout` (as [`draw`] returned it) under canvas pixel `x`
@@ -377,13 +382,20 @@ pub fn probe(layout: JsValue, x: f64) -> JsValue {
     let Some(d) = Drawn::of(&layout) else {
         return JsValue::NULL;
     };
-    let n = d.curve.frequency_hz.len();
-    if n < 2 || d.curve.psd.len() != n {
+    let c = scene::field(&layout, "curve");
+    let (Some(frequency_hz), Some(psd)) = (
+        numbers(&scene::field(&c, "frequency_hz")),
+        numbers(&scene::field(&c, "psd")),
+    ) else {
+        return JsValue::NULL;
+    };
+    let n = frequency_hz.len();
+    if n < 2 || psd.len() != n {
         return JsValue::NULL;
     }
     let curve = Curve {
-        frequency_hz: d.curve.frequency_hz,
-        psd: d.curve.psd,
+        frequency_hz,
+        psd,
         unit: String::new(),
         quantity: groundvib_engine::Quantity::Acceleration,
         convention: groundvib_engine::Convention::OneSidedHz,

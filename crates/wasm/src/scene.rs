@@ -404,13 +404,27 @@ impl Composed {
     }
 }
 
-/// A line of the overlay as drawn: its legend entry and its points in the plot's unit.
+/// A line of the overlay as drawn: its legend entry and its points in the plot's unit (put
+/// into the layout as `Float64Array`s by [`Layout::to_js`]).
 #[derive(Serialize)]
 pub(crate) struct OverlayCurve {
     #[serde(flatten)]
     entry: LegendEntry,
+    #[serde(skip)]
     frequency_hz: Vec<f64>,
+    #[serde(skip)]
     psd: Vec<f64>,
+}
+
+/// The main curve as the layout gives it: what it is; its values are put in as typed arrays
+/// by [`Layout::to_js`] (`frequency_hz`, `psd`: `Float64Array`; `evaluations`: `Uint32Array`).
+#[derive(Serialize)]
+struct CurveOut<'a> {
+    unit: &'a str,
+    quantity: groundvib_engine::Quantity,
+    convention: groundvib_engine::Convention,
+    converged: bool,
+    cell_averaged: bool,
 }
 
 /// A pin of the scene, validated: its complete parameters and railway.
@@ -437,7 +451,8 @@ pub(crate) struct Layout {
     summary: Summary,
     /// Where the plot area is and what its axes span (the crosshair's).
     frame: psd_plot::Frame,
-    /// The main curve as drawn.
+    /// The main curve as drawn (its values: [`Layout::to_js`]).
+    #[serde(skip)]
     curve: Curve,
     /// The extra lines as drawn, each with its legend entry.
     overlay: Vec<OverlayCurve>,
@@ -447,6 +462,57 @@ pub(crate) struct Layout {
     params: RawParams,
     /// The scene's pins, complete.
     pins: Vec<PinOut>,
+}
+
+impl Layout {
+    /// The layout as JS: plain objects (`null` for what is absent), and the curves' values as
+    /// typed arrays, which cost one copy each to make and to post between threads (a plain
+    /// array of numbers costs a call per number here).
+    pub(crate) fn to_js(&self) -> JsValue {
+        let ser = serde_wasm_bindgen::Serializer::new()
+            .serialize_maps_as_objects(true)
+            .serialize_missing_as_null(true);
+        let out = self.serialize(&ser).unwrap_or(JsValue::NULL);
+        let c = &self.curve;
+        let meta = CurveOut {
+            unit: &c.unit,
+            quantity: c.quantity,
+            convention: c.convention,
+            converged: c.converged,
+            cell_averaged: c.cell_averaged,
+        };
+        let curve = meta.serialize(&ser).unwrap_or(JsValue::NULL);
+        let evals: Vec<u32> = c
+            .evaluations
+            .iter()
+            .map(|&e| u32::try_from(e).unwrap_or(u32::MAX))
+            .collect();
+        set(&curve, "frequency_hz", &floats(&c.frequency_hz));
+        set(&curve, "psd", &floats(&c.psd));
+        set(
+            &curve,
+            "evaluations",
+            &js_sys::Uint32Array::from(evals.as_slice()).into(),
+        );
+        set(&out, "curve", &curve);
+        let lines = field(&out, "overlay");
+        for (i, line) in self.overlay.iter().enumerate() {
+            let o = js_sys::Reflect::get_u32(&lines, i as u32).unwrap_or(JsValue::NULL);
+            set(&o, "frequency_hz", &floats(&line.frequency_hz));
+            set(&o, "psd", &floats(&line.psd));
+        }
+        out
+    }
+}
+
+/// A `Float64Array` copy of `v`.
+fn floats(v: &[f64]) -> JsValue {
+    js_sys::Float64Array::from(v).into()
+}
+
+/// Set field `key` of JS object `o`.
+fn set(o: &JsValue, key: &str, v: &JsValue) {
+    let _ = js_sys::Reflect::set(o, &JsValue::from_str(key), v);
 }
 
 /// The measured stations of a scene (`undefined`, `null`: none).
