@@ -61,10 +61,10 @@ impl Assess {
     }
 
     /// The state to assess: `params` and `options` as drawn on the main plot (as for
-    /// `Explorer.update`: `{quantity, spectrum, dpr, railway, ...}`) and the main curve as
+    /// the scene's `options`: `{quantity, spectrum, dpr, railway, ...}`) and the main curve as
     /// computed (`frequency_hz`, `psd` in the options' quantity and convention), with the
     /// vehicle mix drawn (`mix`: `[{preset, flow_per_hour, axles, label?, values?}]` as for
-    /// `Explorer.set_mix`; `null`, `undefined` or empty: none; ignored in railway mode), whose
+    /// the scene's `mix`; `null`, `undefined` or empty: none; ignored in railway mode), whose
     /// total is then what the statistics and the summary describe.
     ///
     /// # Errors

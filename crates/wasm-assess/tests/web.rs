@@ -4,10 +4,12 @@
 //! its key, never a panic.
 #![cfg(target_arch = "wasm32")]
 
+#[path = "../../wasm/tests/page/mod.rs"]
+mod page;
 #[path = "../../wasm-shared/tests/support/mod.rs"]
 mod support;
+use page::Explorer;
 
-use groundvib_wasm::Explorer;
 use groundvib_wasm_assess::{
     sensitivities, simulate_batch, solve_criterion, uncertainty_band, Assess,
 };

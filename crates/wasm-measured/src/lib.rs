@@ -5,7 +5,7 @@
 //! analysed and fitted with the engine ([`groundvib_engine::table`],
 //! [`groundvib_engine::site`], [`groundvib_engine::fit`]), and drawn on `OffscreenCanvas`es
 //! (the worker hands the page `ImageBitmap`s). The stations to overlay on the main plot go to
-//! the page as data ([`Measured::overlay_stations`], for `Explorer.set_measured`).
+//! the page as data ([`Measured::overlay_stations`], for the main plot's scene, its `stations`).
 //!
 //! ```js
 //! const reader = new MeasuredReader();
@@ -479,7 +479,7 @@ impl Measured {
     }
 
     /// Fit `v_r` and `damping` (by default) of the model `params` (a JS parameter object, as
-    /// for `Explorer.update`; the start of the fit and the fixed values) to the PSDs of the
+    /// for the main plot's scene; the start of the fit and the fixed values) to the PSDs of the
     /// stations with a distance: the Welch PSDs of the last analysis for records, the columns
     /// for spectra. `options`: `{spreading: "line" | "point", absolute, vary, f_lo_hz,
     /// f_hi_hz, max_bins}`. Returns `{estimates: [{key, value, std_error}], correlation,
@@ -530,7 +530,7 @@ impl Measured {
         }))
     }
 
-    /// The stations to overlay on the main plot (`Explorer.set_measured`): records'
+    /// The stations to overlay on the main plot (the scene's `stations`): records'
     /// analysed channels (nearest first) or the spectrum columns with a distance (file
     /// order), `[{name, column, distance_m, frequency_hz, psd, quantity, convention}]`, PSDs
     /// as in the data.

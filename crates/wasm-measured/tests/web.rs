@@ -3,12 +3,14 @@
 //! the page overlaid by the core explorer.
 #![cfg(target_arch = "wasm32")]
 
-use groundvib_wasm::Explorer;
 use wasm_bindgen::JsValue;
 use wasm_bindgen_test::*;
 
+#[path = "../../wasm/tests/page/mod.rs"]
+mod page;
 #[path = "../../wasm-shared/tests/support/mod.rs"]
 mod support;
+use page::Explorer;
 use support::*;
 
 wasm_bindgen_test_configure!(run_in_browser);

@@ -1,4 +1,4 @@
-//! The display options of a curve (the `options` object of `Explorer.update`, without its
+//! The display options of a curve (the `options` object of a scene, without its
 //! `railway`).
 
 use groundvib_engine::{Convention, Error, Quantity};

@@ -357,7 +357,7 @@ impl Teach {
     }
 
     /// The state the panels draw: `params` and `options` as drawn on the main plot (as for
-    /// `Explorer.update`: `{quantity, spectrum, dpr, railway, ...}`) and the main curve as
+    /// the scene's `options`: `{quantity, spectrum, dpr, railway, ...}`) and the main curve as
     /// computed (`frequency_hz`, `psd` in the options' quantity and convention).
     ///
     /// # Errors

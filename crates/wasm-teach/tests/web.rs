@@ -6,14 +6,16 @@
 
 use groundvib_engine::analysis::Record;
 use groundvib_engine::synthesis::to_wav;
-use groundvib_wasm::Explorer;
 use groundvib_wasm_teach::Teach;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::*;
 
+#[path = "../../wasm/tests/page/mod.rs"]
+mod page;
 #[path = "../../wasm-shared/tests/support/mod.rs"]
 mod support;
+use page::Explorer;
 use support::*;
 
 wasm_bindgen_test_configure!(run_in_browser);
