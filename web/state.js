@@ -1,6 +1,6 @@
 // The explorer's state in the URL fragment: parse (defensively) and write.
 //
-// Format (documented in the repository, docs/guide.md, "The state in the link"), entries joined
+// Format (documented in the repository, docs/guide-page.md, "The state in the link"), entries joined
 // by "&", each "name=value":
 //   <param key>=<number>   any canonical key of specs(), e.g. v=25, a=40, damping=0.002
 //   quantity=acceleration|velocity|displacement
