@@ -14,7 +14,7 @@
 // The boxes read numbers with readNumber (a decimal comma is accepted) or lists of numbers
 // with readNumbers; nothing else in the page parses what people type.
 import { boxText } from "./format.js";
-import { parseNumber } from "./state.js";
+import { parseNumber } from "./numbers.js";
 
 /** The pause in typing after which a box commits its entry, ms. */
 export const COMMIT_DELAY_MS = 400;

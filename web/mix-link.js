@@ -6,7 +6,7 @@
 // Here only the form is read (a known key and two numbers); the values are the binding's to
 // judge (validate_mix, with the parameters read from the link: checkMix below), and a refused
 // mix is named in the URL note, never dropped silently.
-import { parseNumber } from "./state.js";
+import { parseNumber } from "./numbers.js";
 
 /** The stream whose vehicle is the sliders' own (no preset). */
 export const CUSTOM = "custom";

@@ -3,7 +3,7 @@
 // (limits().simulation: {length_m, f_max_hz, realisations}, each {min, max, default}). Link
 // entry (only when a setting differs from its default):
 //   sim=<road length m>:<top frequency Hz>:<realisations>
-import { parseNumber } from "./state.js";
+import { parseNumber } from "./numbers.js";
 import { inRange } from "./words.js";
 
 /** The fragment's names this module reads. */

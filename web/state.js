@@ -32,6 +32,7 @@
 import { readVary, varyParts, VARY_NAMES } from "./vary-link.js";
 import { readSim, simParts, SIM_NAMES } from "./sim-link.js";
 import { mixParts, readMix } from "./mix-link.js";
+import { parseNumber } from "./numbers.js";
 
 export const MAX_FRAGMENT = 4096;
 export const MAX_ENTRIES = 64;
@@ -52,15 +53,6 @@ export const RAIL_URL = {
 };
 const RAIL_FIELD_OF = Object.fromEntries(Object.entries(RAIL_URL).map(([k, v]) => [v, k]));
 export const MODES = ["road", "rail"];
-
-const NUMBER = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
-
-/** A strictly numeric text as a finite number, else NaN ("", "1x", "NaN", "Infinity", "1e400": NaN). */
-export function parseNumber(text) {
-  const t = String(text).trim();
-  const x = NUMBER.test(t) ? Number(t) : NaN;
-  return Number.isFinite(x) ? x : NaN;
-}
 
 /**
  * The picked frequency's check, for the link and for its box alike: null when `x` (a number)

@@ -5,7 +5,7 @@
 //   seed=<S>                         the seed (default 1)
 // The engine checks the ranges when the band is computed (and says why it refuses one); here
 // only the form is read: a known key and two finite numbers.
-import { parseNumber } from "./state.js";
+import { parseNumber } from "./numbers.js";
 
 /** The ranges' defaults when none are given. */
 export const VARY_DEFAULTS = { rows: [], samples: 64, seed: 1 };
