@@ -23,6 +23,7 @@ use groundvib_chart::layout::PlacedText;
 use groundvib_chart::palette::{self, hex};
 use groundvib_chart::{Bars, Chart, Dash, Layout, Legend, Line, Marker};
 use groundvib_engine::analysis::{welch, Record, WelchOptions};
+use groundvib_engine::assess::solve::criterion_margin;
 use groundvib_engine::bands::{curve_band_rms, velocity_level_db, V_REF_ISO_M_S, V_REF_VDB_M_S};
 use groundvib_engine::criteria::{Criterion, Shape};
 use groundvib_engine::format::sig4;
@@ -1246,22 +1247,13 @@ fn bands(curve: &Curve, ids: &[String]) -> Result<BandsJs, Error> {
     let mut results = Vec::new();
     let mut k = 0;
     for c in ids.iter().filter_map(|id| Criterion::by_id(id)) {
-        let (margin_db, at_hz, style) = if c.shape == Shape::Overall {
-            (overall_vdb - c.vdb, None, None)
+        let margin = criterion_margin(c, &bv, overall);
+        let style = if c.shape == Shape::Overall {
+            None
         } else {
             let st = CRITERION_STYLE[k % CRITERION_STYLE.len()];
             k += 1;
-            let worst = rows
-                .iter()
-                .filter_map(|r| {
-                    c.band_velocity_m_s(r.centre_hz)
-                        .map(|l| (20.0 * (r.velocity_rms / l).log10(), r.nominal_hz))
-                })
-                .max_by(|a, b| a.0.total_cmp(&b.0));
-            match worst {
-                Some((m, f)) => (m, Some(f), Some(st)),
-                None => (f64::NAN, None, Some(st)),
-            }
+            Some(st)
         };
         results.push(CriterionResultJs {
             id: c.id,
@@ -1269,8 +1261,8 @@ fn bands(curve: &Curve, ids: &[String]) -> Result<BandsJs, Error> {
             source: c.source,
             shape: c.shape,
             vdb: c.vdb,
-            margin_db,
-            at_hz,
+            margin_db: margin.margin_db,
+            at_hz: margin.worst_band_hz,
             color: style.map_or_else(String::new, |s| hex(s.0)),
             dash: style.map(|s| s.1.into()),
         });
