@@ -15,9 +15,10 @@ mod reference;
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use groundvib_engine::road::TrackClass;
+use groundvib_engine::model::railway::Railway;
+use groundvib_engine::model::track::TrackClass;
+use groundvib_engine::model::train::{Train, TrainStream};
 use groundvib_engine::tolerances::GROUND_REL_TOL;
-use groundvib_engine::train::{Railway, Train, TrainStream};
 use groundvib_engine::{Convention, FrequencyGrid, Method, Model, Params, Quantity};
 
 fn default_curve(c: &mut Criterion) {

@@ -23,6 +23,8 @@ pub enum Error {
     UnknownKey {
         /// The key as given.
         key: String,
+        /// The canonical keys, named in the message ([`crate::params::KEYS`]).
+        known: &'static [&'static str],
     },
     /// A value that could not be read as a number.
     NotANumber {
@@ -117,7 +119,7 @@ impl Error {
     pub fn key(&self) -> Option<&str> {
         match self {
             Error::OutOfRange { key, .. } => Some(key),
-            Error::UnknownKey { key } | Error::NotANumber { key, .. } => Some(key),
+            Error::UnknownKey { key, .. } | Error::NotANumber { key, .. } => Some(key),
             Error::InvalidTrain { key, .. }
             | Error::UnknownName { key, .. }
             | Error::UnknownField { key, .. }
@@ -148,10 +150,10 @@ impl fmt::Display for Error {
                 }
                 Ok(())
             }
-            Error::UnknownKey { key } => write!(
+            Error::UnknownKey { key, known } => write!(
                 f,
                 "unknown parameter key `{key}` (known keys: {})",
-                crate::params::KEYS.join(", ")
+                known.join(", ")
             ),
             Error::NotANumber { key, text } => {
                 write!(f, "parameter `{key}`: `{text}` is not a number")

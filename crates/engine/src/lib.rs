@@ -18,7 +18,7 @@
 //! | ground PSD `S_ww(a,ω)` | [`ground`] | eq. 6 |
 //!
 //! Railway mode ([`Model::railway`]) swaps three links: a published track-irregularity
-//! spectrum for eq. 7 ([`road::TrackClass`]), a stream of trains for eq. 9 ([`train`]), and a
+//! spectrum for eq. 7 ([`model::track::TrackClass`]), a stream of trains for eq. 9 ([`train`]), and a
 //! rail vehicle per axle with its wheelset ([`vehicle`]). Named vehicles and soils with their
 //! sources are in [`presets`].
 //!

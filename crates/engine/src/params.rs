@@ -108,7 +108,7 @@ macro_rules! param_table {
             pub fn get(&self, key: &str) -> Result<f64, Error> {
                 match key {
                     $( stringify!($field) => Ok(self.$field), )*
-                    _ => Err(Error::UnknownKey { key: key.to_owned() }),
+                    _ => Err(Error::UnknownKey { key: key.to_owned(), known: KEYS }),
                 }
             }
 
@@ -119,7 +119,7 @@ macro_rules! param_table {
             pub fn set(&mut self, key: &str, value: f64) -> Result<(), Error> {
                 match key {
                     $( stringify!($field) => { self.$field = value; Ok(()) } )*
-                    _ => Err(Error::UnknownKey { key: key.to_owned() }),
+                    _ => Err(Error::UnknownKey { key: key.to_owned(), known: KEYS }),
                 }
             }
         }
@@ -176,6 +176,7 @@ pub fn spec(key: &str) -> Result<&'static ParamSpec, Error> {
         .find(|s| s.key == key)
         .ok_or_else(|| Error::UnknownKey {
             key: key.to_owned(),
+            known: KEYS,
         })
 }
 

@@ -130,11 +130,11 @@ impl VaryJs {
             if self.log { ":log" } else { "" }
         );
         Vary::parse(&text).map_err(|e| match e {
-            Error::UnknownKey { key } => option_error(
+            Error::UnknownKey { key, known } => option_error(
                 &format!("vary.{key}"),
                 format!(
                     "unknown parameter key `{key}` (known keys: {})",
-                    groundvib_engine::params::KEYS.join(", ")
+                    known.join(", ")
                 ),
             ),
             e => e,

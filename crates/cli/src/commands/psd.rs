@@ -7,7 +7,7 @@ use std::path::Path;
 
 use groundvib_engine::halfspace::HalfSpace;
 use groundvib_engine::presets;
-use groundvib_engine::railway::RailwayConfig;
+use groundvib_engine::railway::{Railway, RailwayConfig};
 use groundvib_engine::road::TrackClass;
 use groundvib_engine::source::SourceKind;
 use groundvib_engine::spectrum::{F_MAX_HZ, F_MIN_HZ};
@@ -192,7 +192,7 @@ fn train_curve(
             let ratio = a
                 .wheelset_ratio
                 .unwrap_or(presets::MANCHESTER.wheelset_ratio);
-            let rail = train::Railway::new(class.spectrum(), stream, ratio)
+            let rail = Railway::new(class.spectrum(), stream, ratio)
                 .map_err(|e| Failure::Input(format!("--wheelset-ratio: {e}")))?;
             warnings.push(format!(
                 "railway: {summary}; track {}; wheelset ratio {ratio}; the two-degree-of-freedom vehicle is the rail vehicle per axle (body on the secondary, bogie on the primary suspension)",

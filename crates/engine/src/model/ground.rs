@@ -21,9 +21,10 @@
 //! which suits bisection better than higher orders).
 
 use crate::model::halfspace::{ClosedSq, HalfSpace, LiteralTransform};
+use crate::model::railway::Railway;
 use crate::model::road::Road;
 use crate::model::traffic::{accel_field_psd, load_psd, Traffic};
-use crate::model::train::{Railway, TrainStream};
+use crate::model::train::TrainStream;
 use crate::model::vehicle::GainPoly;
 use crate::model::vehicle::{Vehicle, VehicleModes};
 use crate::params::Params;
@@ -221,8 +222,9 @@ impl Model {
     ///
     /// ```
     /// use groundvib_engine::{Model, Params};
-    /// use groundvib_engine::road::TrackClass;
-    /// use groundvib_engine::train::{Railway, Train, TrainStream};
+    /// use groundvib_engine::model::track::TrackClass;
+    /// use groundvib_engine::model::railway::Railway;
+    /// use groundvib_engine::model::train::{Train, TrainStream};
     /// let p = Params::paper();
     /// let t = Train::uniform(8, 26.4, 19.0, 2.5, 8000.0, 0.01).unwrap();
     /// let rail = Railway::new(TrackClass::Fra(5).spectrum(), TrainStream::new(t, 2000.0).unwrap(), 0.2).unwrap();

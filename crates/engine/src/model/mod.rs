@@ -4,9 +4,11 @@
 //!
 //! | link | module | equation |
 //! |---|---|---|
-//! | road roughness `S_yy(γ)`, track spectra | [`road`] | eq. 7; FRA, German spectra |
+//! | road roughness `S_yy(γ)` | [`road`] | eq. 7 |
+//! | track irregularity in its place: FRA, German classes | [`track`] | — |
 //! | two-DOF vehicle `H_z̈y(ω)` (road or rail) | [`vehicle`] | Fig. 2 |
 //! | acceleration field, axle masses, load | [`traffic`] | eqs. 8–10 (corrected) |
+//! | the contact patch's `sinc(κ w0/2)` | [`patch`] | eq. 9 |
 //! | trains: axle patterns and their stream | [`train`] | eq. 9 for trains |
 //! | the railway's configuration and validated form | [`railway`] | — |
 //! | a mix of vehicle streams (their PSDs add) | [`mix`] | eqs. 6, 9 |
@@ -17,9 +19,11 @@
 pub mod ground;
 pub mod halfspace;
 pub mod mix;
+pub mod patch;
 pub mod railway;
 pub mod road;
 pub mod simulation;
+pub mod track;
 pub mod traffic;
 pub mod train;
 pub mod vehicle;

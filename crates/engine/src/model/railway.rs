@@ -12,10 +12,13 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::Error;
 use crate::format::sig4;
-use crate::model::road::{TrackClass, TrackSpectrum};
+use crate::model::track::{TrackClass, TrackSpectrum};
 use crate::model::train::{Train, TrainStream};
 use crate::params::Params;
 use crate::presets::MANCHESTER;
+
+// At its old path too (`groundvib_engine::railway::track_class`).
+pub use crate::model::track::track_class;
 
 /// A railway in place of the road: the track-irregularity spectrum, the train stream and the
 /// wheelset mass (the rail vehicle's two degrees of freedom are the `m1, m2, ω1, ω2, ξ1, ξ2`
@@ -433,17 +436,4 @@ pub fn not_a_number(f: &RailField, shown: &str) -> Error {
             f.key, f.min, f.key, f.max
         ),
     )
-}
-
-/// The track class of a key.
-///
-/// # Errors
-/// [`Error::UnknownName`] (key `railway.track`) naming the known classes.
-pub fn track_class(name: &str) -> Result<TrackClass, Error> {
-    TrackClass::parse(name).ok_or_else(|| Error::UnknownName {
-        key: "railway.track".into(),
-        what: "track class",
-        name: name.to_owned(),
-        known: TrackClass::ALL.iter().map(|c| c.key()).collect(),
-    })
 }

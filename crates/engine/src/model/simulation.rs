@@ -52,7 +52,7 @@ use rand_distr::{Distribution, Gamma, StandardNormal};
 
 use crate::error::Error;
 use crate::model::ground::Model;
-use crate::model::traffic::sinc;
+use crate::model::patch::sinc;
 use crate::params::Params;
 use crate::spectrum::{Convention, Quantity};
 use crate::tolerances::SIM_TAIL_EXPONENT;

@@ -9,6 +9,9 @@ use crate::model::road::Road;
 use crate::model::vehicle::Vehicle;
 use crate::params::Params;
 
+// At its old path too (`groundvib_engine::traffic::sinc`).
+pub use crate::model::patch::sinc;
+
 /// The stream of axles: speed, spacing and mass statistics.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Traffic {
@@ -71,16 +74,6 @@ pub fn axle_spacing_from_flow(v: f64, flow_per_hour: f64, axles: f64) -> Result<
 /// with `axles` axles per vehicle: the inverse of [`axle_spacing_from_flow`].
 pub fn flow_from_axle_spacing(v: f64, u0: f64, axles: f64) -> f64 {
     v * 3600.0 / (u0 * axles)
-}
-
-/// `sin(x)/x`, with the removable singularity filled in.
-#[inline]
-pub fn sinc(x: f64) -> f64 {
-    if x.abs() < 1e-4 {
-        1.0 - x * x / 6.0
-    } else {
-        x.sin() / x
-    }
 }
 
 impl Traffic {

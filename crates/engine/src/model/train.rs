@@ -19,7 +19,7 @@
 use num_complex::Complex64;
 
 use crate::error::Error;
-use crate::model::traffic::sinc;
+use crate::model::patch::sinc;
 use crate::tolerances::TRAIN_CELL_MAX_SAMPLES;
 
 const TAU: f64 = core::f64::consts::TAU;
@@ -266,5 +266,3 @@ impl TrainStream {
         ((width / step).ceil() as usize).clamp(1, TRAIN_CELL_MAX_SAMPLES)
     }
 }
-
-pub use crate::model::railway::Railway;

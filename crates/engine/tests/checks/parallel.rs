@@ -2,8 +2,9 @@
 //! evaluation counts, convergence) for the road's closed form and literal method and for
 //! railway mode, whatever the number of threads (on wasm32 both run on one thread).
 
-use groundvib_engine::road::TrackClass;
-use groundvib_engine::train::{Railway, Train, TrainStream};
+use groundvib_engine::model::railway::Railway;
+use groundvib_engine::model::track::TrackClass;
+use groundvib_engine::model::train::{Train, TrainStream};
 use groundvib_engine::{Convention, Curve, FrequencyGrid, Method, Model, Params, Quantity};
 
 fn assert_same(serial: &Curve, parallel: &Curve, what: &str) {

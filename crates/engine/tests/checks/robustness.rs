@@ -5,9 +5,10 @@
 //! edges, or at its default), and the same with one key corrupted (NaN, ±inf, 0, negative,
 //! huge, tiny).
 
+use groundvib_engine::model::railway::Railway;
+use groundvib_engine::model::train::{Train, TrainStream};
 use groundvib_engine::params::{KEYS, SPECS};
 use groundvib_engine::road::{TrackClass, TrackSpectrum};
-use groundvib_engine::train::{Railway, Train, TrainStream};
 use groundvib_engine::{Convention, FrequencyGrid, Method, Model, Params, Quantity, RawParams};
 use proptest::prelude::*;
 
