@@ -9,8 +9,8 @@
 use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use groundvib_engine::analysis::{WelchOptions, Window};
-use groundvib_engine::site::PAPER_F_RE;
+use groundvib_engine::measured::analysis::{WelchOptions, Window};
+use groundvib_engine::measured::site::PAPER_F_RE;
 use groundvib_engine::{Convention, Method, Quantity};
 
 /// Power spectral density of traffic-induced ground vibration by random process theory

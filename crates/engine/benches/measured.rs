@@ -8,11 +8,11 @@ use std::fmt::Write as _;
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
-use groundvib_engine::analysis::WelchOptions;
-use groundvib_engine::fit::{fit, FitOptions, Station};
-use groundvib_engine::site::{analyze, SiteOptions, StationRecord};
-use groundvib_engine::synthesis::synthesize;
-use groundvib_engine::table::{parse_table, TableReader, TimeSeries};
+use groundvib_engine::assess::synthesis::synthesize;
+use groundvib_engine::measured::analysis::WelchOptions;
+use groundvib_engine::measured::fit::{fit, FitOptions, Station};
+use groundvib_engine::measured::site::{analyze, SiteOptions, StationRecord};
+use groundvib_engine::measured::table::{parse_table, TableReader, TimeSeries};
 use groundvib_engine::{Convention, FrequencyGrid, Model, Params, Quantity};
 
 /// A 4-column record file of about 10 MB (time and three stations, `{:e}` values).

@@ -11,7 +11,7 @@
 
 use std::fmt::Write as _;
 
-use groundvib_engine::synthesis::synthesize;
+use groundvib_engine::assess::synthesis::synthesize;
 use groundvib_engine::{Convention, FrequencyGrid, Method, Model, Params, Quantity};
 use num_complex::Complex64;
 use realfft::RealFftPlanner;

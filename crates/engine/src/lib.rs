@@ -9,17 +9,17 @@
 //!
 //! | stage | module | equation |
 //! |---|---|---|
-//! | road roughness `S_yy(γ)` | [`road`] | eq. 7 |
-//! | two-DOF vehicle `H_z̈y(ω)` | [`vehicle`] | Fig. 2 |
-//! | acceleration field `S_z̈z̈(β)` | [`traffic`] | eq. 8 (corrected) |
-//! | axle-mass spectrum `S_mm(κ)` | [`traffic`] | eq. 9 |
-//! | load spectrum `S_pp(γ,ω)` | [`traffic`] | eq. 10 (corrected) |
-//! | half-space `H(r,ω)`, transform `G(a,γ,ω)` | [`halfspace`] | eqs. 13, 5.1 |
-//! | ground PSD `S_ww(a,ω)` | [`ground`] | eq. 6 |
+//! | road roughness `S_yy(γ)` | [`model::road`] | eq. 7 |
+//! | two-DOF vehicle `H_z̈y(ω)` | [`model::vehicle`] | Fig. 2 |
+//! | acceleration field `S_z̈z̈(β)` | [`model::traffic`] | eq. 8 (corrected) |
+//! | axle-mass spectrum `S_mm(κ)` | [`model::traffic`] | eq. 9 |
+//! | load spectrum `S_pp(γ,ω)` | [`model::traffic`] | eq. 10 (corrected) |
+//! | half-space `H(r,ω)`, transform `G(a,γ,ω)` | [`model::halfspace`] | eqs. 13, 5.1 |
+//! | ground PSD `S_ww(a,ω)` | [`model::ground`] | eq. 6 |
 //!
 //! Railway mode ([`Model::railway`]) swaps three links: a published track-irregularity
-//! spectrum for eq. 7 ([`model::track::TrackClass`]), a stream of trains for eq. 9 ([`train`]), and a
-//! rail vehicle per axle with its wheelset ([`vehicle`]). Named vehicles and soils with their
+//! spectrum for eq. 7 ([`model::track::TrackClass`]), a stream of trains for eq. 9 ([`model::train`]), and a
+//! rail vehicle per axle with its wheelset ([`model::vehicle`]). Named vehicles and soils with their
 //! sources are in [`presets`].
 //!
 //! Units are SI throughout; spectra are two-sided per rad/s (and per rad/m) internally, with the
@@ -46,8 +46,9 @@ pub mod quad;
 pub mod spectrum;
 pub mod tolerances;
 
-// The stages and tools at their old paths (`groundvib_engine::road`, …): the public API keeps
-// working whichever path a caller uses.
+// The stages and tools at their old, flat paths (`groundvib_engine::road`, …): kept only until
+// crates/wasm-teach moves to the domain paths (`groundvib_engine::model::road`, …) that every
+// other call site uses; then they go (issue 24, part 5).
 #[doc(no_inline)]
 pub use assess::{bands, criteria, peaks, report, solve, stats, synthesis, uncertainty};
 #[doc(no_inline)]
@@ -56,6 +57,6 @@ pub use measured::{analysis, fit, site, source, table};
 pub use model::{ground, halfspace, mix, railway, road, simulation, traffic, train, vehicle};
 
 pub use error::Error;
-pub use ground::{Method, Model};
+pub use model::ground::{Method, Model};
 pub use params::{Params, RawParams, Warning};
 pub use spectrum::{Convention, Curve, FrequencyGrid, Peak, Quantity};

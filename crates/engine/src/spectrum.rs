@@ -327,7 +327,7 @@ impl Curve {
     /// per-Hz form of the curve as drawn: a power law between neighbouring samples (a straight
     /// line where a value is not positive), or a constant over each cell of a cell-averaged
     /// curve; exact for that curve. `k = 0` is the mean square; see
-    /// [`crate::stats::Moments::from_curve`] for the others.
+    /// [`crate::assess::stats::Moments::from_curve`] for the others.
     pub fn weighted_integral(&self, k: i32, f_lo: f64, f_hi: f64) -> f64 {
         let to_one_sided = Convention::OneSidedHz.factor() / self.convention.factor();
         let f = &self.frequency_hz;

@@ -111,24 +111,24 @@ pub const TRAIN_CELL_MAX_SAMPLES: usize = 256;
 /// instead of adaptive quadrature, which the trains' lines would defeat), points per decade.
 pub const RAIL_BAND_POINTS_PER_DECADE: f64 = 400.0;
 
-/// Points of the logarithmic scan of a bracket by [`crate::solve::solve`] (a crossing closer
+/// Points of the logarithmic scan of a bracket by [`crate::assess::solve::solve`] (a crossing closer
 /// than one scan step to another can be missed: the scan is 41 points over the bracket).
 pub const SOLVE_SCAN_POINTS: usize = 41;
 /// Frequencies per decade of the sampled velocity curve behind each scanned margin of
-/// [`crate::solve::solve`] (its band RMS is within about 0.1 % of the quadrature's).
+/// [`crate::assess::solve::solve`] (its band RMS is within about 0.1 % of the quadrature's).
 pub const SOLVE_CURVE_POINTS_PER_DECADE: f64 = 160.0;
-/// [`crate::solve::solve`]'s bisection stops when its bracket is this narrow, relative.
+/// [`crate::assess::solve::solve`]'s bisection stops when its bracket is this narrow, relative.
 pub const SOLVE_REL_TOL: f64 = 1e-6;
 
-/// The simulation on a ring ([`crate::simulation`]) sums the wavenumbers out to where the
+/// The simulation on a ring ([`crate::model::simulation`]) sums the wavenumbers out to where the
 /// evanescent field at the receiver is below `exp(-SIM_TAIL_EXPONENT)` of its value at the
 /// Rayleigh wavenumber (far tighter than the periodogram's sampling error).
 pub const SIM_TAIL_EXPONENT: f64 = 30.0;
-/// The ring's wavenumber sum ([`crate::simulation::Simulation::expected`]) against the model's
+/// The ring's wavenumber sum ([`crate::model::simulation::Simulation::expected`]) against the model's
 /// eq. 6 integral at the resolved frequencies (measured: 3.5e-4 at worst on a 4096 m ring, at
 /// the first resolved frequency, where the images are damped by exactly e^{-2π}).
 pub const TEST_SIM_RING_REL: f64 = 2e-3;
-/// Step in `ln p` of the central differences of [`crate::uncertainty::elasticities`]: the
+/// Step in `ln p` of the central differences of [`crate::assess::uncertainty::elasticities`]: the
 /// truncation error is `O(h²)` (1e-4 relative) and the band quadrature's noise, at
 /// [`BAND_REL_TOL`], adds at most `BAND_REL_TOL/h` = 1e-5.
 pub const ELASTICITY_LOG_STEP: f64 = 1e-2;

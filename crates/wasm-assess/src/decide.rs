@@ -8,14 +8,14 @@
 
 use std::cell::RefCell;
 
+use groundvib_engine::assess::criteria::Criterion;
 use groundvib_engine::assess::din4150::{DinLine, DIN4150_LINES, DIN4150_SOURCE};
-use groundvib_engine::criteria::Criterion;
+use groundvib_engine::assess::report::Report;
+use groundvib_engine::assess::solve::{solve, Unsolved, Variable};
+use groundvib_engine::assess::stats::{Moments, TimeStats};
 use groundvib_engine::format::sig4;
-use groundvib_engine::report::Report;
-use groundvib_engine::solve::{solve, Unsolved, Variable};
+use groundvib_engine::model::traffic::axle_spacing_from_flow;
 use groundvib_engine::spectrum::{convert_psd, F_MAX_HZ};
-use groundvib_engine::stats::{Moments, TimeStats};
-use groundvib_engine::traffic::axle_spacing_from_flow;
 use groundvib_engine::{Convention, Curve, Error, Quantity};
 use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
@@ -366,7 +366,7 @@ struct SolveRequest {
 }
 
 fn two() -> f64 {
-    groundvib_engine::traffic::DEFAULT_AXLES_PER_VEHICLE
+    groundvib_engine::model::traffic::DEFAULT_AXLES_PER_VEHICLE
 }
 
 /// What [`solve_criterion`] answers.
@@ -448,7 +448,7 @@ pub fn solve_criterion(
         )));
     }
     let bracket = req.bracket.map_or(default, |b| (b[0], b[1]));
-    let out = |status, s: Option<groundvib_engine::solve::Solution>| {
+    let out = |status, s: Option<groundvib_engine::assess::solve::Solution>| {
         let value = s.map(|s| s.value);
         SolveJs {
             status,

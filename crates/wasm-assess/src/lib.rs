@@ -28,7 +28,7 @@
 mod decide;
 mod uncertain;
 
-use groundvib_engine::mix::Mix;
+use groundvib_engine::model::mix::Mix;
 use groundvib_wasm_shared::drawn::Drawn;
 use groundvib_wasm_shared::mix::mix_from_js;
 use wasm_bindgen::prelude::*;

@@ -8,11 +8,11 @@
 //! tasks of up to 150 ms). The physics is the engine's (`assess::uncertainty`,
 //! `model::simulation`).
 
-use groundvib_engine::criteria::Criterion;
+use groundvib_engine::assess::criteria::Criterion;
+use groundvib_engine::assess::uncertainty::{elasticities, percentile_band, Percentiles, Vary};
 use groundvib_engine::format::sig4;
-use groundvib_engine::simulation::{chi2_band, realisation_seed, Simulation};
+use groundvib_engine::model::simulation::{chi2_band, realisation_seed, Simulation};
 use groundvib_engine::spectrum::F_MAX_HZ;
-use groundvib_engine::uncertainty::{elasticities, percentile_band, Percentiles, Vary};
 use groundvib_engine::{Convention, Error, FrequencyGrid, Method, Model, Quantity};
 use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
@@ -30,7 +30,7 @@ use groundvib_wasm_shared::limits::clamp_dpr;
 fn railway_of(
     p: &groundvib_engine::Params,
     railway: &JsValue,
-) -> Result<Option<groundvib_engine::railway::Railway>, JsValue> {
+) -> Result<Option<groundvib_engine::model::railway::Railway>, JsValue> {
     match convert::railway_from_js(railway).map_err(to_js_error)? {
         Some(c) => Ok(Some(c.build(p).map_err(to_js_error)?)),
         None => Ok(None),

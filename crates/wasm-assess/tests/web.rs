@@ -200,8 +200,8 @@ fn uncertainty_binding_answers_and_names_bad_ranges() {
     // the band RMS, the VdB and the criteria margins' percentiles: those of the engine for the
     // same request; an unknown criterion is named
     {
-        use groundvib_engine::criteria::Criterion;
-        use groundvib_engine::uncertainty::{percentile_band, Vary};
+        use groundvib_engine::assess::criteria::Criterion;
+        use groundvib_engine::assess::uncertainty::{percentile_band, Vary};
         use groundvib_engine::{Convention, FrequencyGrid, Params, Quantity};
         let req = band_request(
             obj(&[
@@ -329,7 +329,7 @@ fn uncertainty_binding_answers_and_names_bad_ranges() {
 
 #[wasm_bindgen_test]
 fn with_a_mix_the_statistics_and_the_summary_are_of_the_total() {
-    use groundvib_engine::mix::{Mix, StreamSpec};
+    use groundvib_engine::model::mix::{Mix, StreamSpec};
     use groundvib_engine::{Params, Quantity};
     let mut main = Explorer::new(canvas());
     let streams: JsValue =

@@ -2,8 +2,8 @@
 //!
 //! Measured data, a wasm module of its own, loaded with the first file and run in a Web
 //! Worker: the user's own records or spectra, read in chunks (the worker reads the file),
-//! analysed and fitted with the engine ([`groundvib_engine::table`],
-//! [`groundvib_engine::site`], [`groundvib_engine::fit`]), and drawn on `OffscreenCanvas`es
+//! analysed and fitted with the engine ([`groundvib_engine::measured::table`],
+//! [`groundvib_engine::measured::site`], [`groundvib_engine::measured::fit`]), and drawn on `OffscreenCanvas`es
 //! (the worker hands the page `ImageBitmap`s). The stations to overlay on the main plot go to
 //! the page as data ([`Measured::overlay_stations`], for the main plot's scene, its `stations`).
 //!
@@ -25,11 +25,13 @@
 
 mod plot;
 
-use groundvib_engine::analysis::WelchOptions;
-use groundvib_engine::fit::{fit, FitOptions, FitResult, Spreading, Station};
+use groundvib_engine::measured::analysis::WelchOptions;
+use groundvib_engine::measured::fit::{fit, FitOptions, FitResult, Spreading, Station};
+use groundvib_engine::measured::site::{
+    analyze, PairSummary, SiteAnalysis, SiteOptions, StationRecord,
+};
+use groundvib_engine::measured::table::{Delimiter, SpectrumTable, Table, TableReader, TimeSeries};
 use groundvib_engine::params::spec;
-use groundvib_engine::site::{analyze, PairSummary, SiteAnalysis, SiteOptions, StationRecord};
-use groundvib_engine::table::{Delimiter, SpectrumTable, Table, TableReader, TimeSeries};
 use groundvib_engine::{Convention, Error, Params, Quantity};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;

@@ -8,8 +8,8 @@ use groundvib_chart::palette::{
 };
 use groundvib_chart::{Bars, Chart, Dash, Legend, Line, Marker};
 use groundvib_engine::format::sig4;
-use groundvib_engine::site::SiteAnalysis;
-use groundvib_engine::table::TimeSeries;
+use groundvib_engine::measured::site::SiteAnalysis;
+use groundvib_engine::measured::table::TimeSeries;
 use groundvib_wasm_shared::canvas::{self, Area, Canvas2d};
 use plotters::prelude::*;
 use web_sys::OffscreenCanvas;

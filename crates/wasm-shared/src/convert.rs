@@ -2,8 +2,8 @@
 //! options, the railway), validated once into the engine's types; JS values out; and every
 //! error as one kind of JS `Error` with a `key`.
 
+use groundvib_engine::model::railway::{not_a_number, RailwayConfig};
 use groundvib_engine::params::{spec, ParamSpec};
-use groundvib_engine::railway::{not_a_number, RailwayConfig};
 use groundvib_engine::{Error, Params, RawParams};
 use serde::de::{DeserializeOwned, Visitor};
 use serde::{Deserializer, Serialize};

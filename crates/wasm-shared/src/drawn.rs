@@ -3,7 +3,7 @@
 //! worker rebuilds the model from them instead of asking the page's explorer, so that calls
 //! may come in any order and nothing is computed twice.
 
-use groundvib_engine::railway::RailwayConfig;
+use groundvib_engine::model::railway::RailwayConfig;
 use groundvib_engine::{Curve, Model};
 use wasm_bindgen::JsValue;
 

@@ -1,9 +1,9 @@
 //! The settings of the measured-data analysis and fit as the page gives them: the
 //! measured-data module reads them, the core module tells the page their defaults.
 
-use groundvib_engine::analysis::Window;
-use groundvib_engine::fit::{FitOptions, Spreading};
-use groundvib_engine::site::SiteOptions;
+use groundvib_engine::measured::analysis::Window;
+use groundvib_engine::measured::fit::{FitOptions, Spreading};
+use groundvib_engine::measured::site::SiteOptions;
 use serde::{Deserialize, Serialize};
 
 /// Settings of `Measured.analyze` (JS object; missing fields take the defaults).

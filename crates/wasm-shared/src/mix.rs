@@ -5,7 +5,7 @@
 
 use std::collections::BTreeMap;
 
-use groundvib_engine::mix::{Mix, StreamSpec};
+use groundvib_engine::model::mix::{Mix, StreamSpec};
 use groundvib_engine::Params;
 use serde::Deserialize;
 use wasm_bindgen::JsValue;
@@ -31,7 +31,7 @@ struct StreamJs {
 
 /// The axles of a stream that does not say (as `groundvib psd --mix`).
 fn two_axles() -> f64 {
-    groundvib_engine::traffic::DEFAULT_AXLES_PER_VEHICLE
+    groundvib_engine::model::traffic::DEFAULT_AXLES_PER_VEHICLE
 }
 
 impl From<StreamJs> for StreamSpec {

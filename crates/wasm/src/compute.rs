@@ -9,7 +9,7 @@
 //! also reads its two neighbours (the cell's edges and the power-law interpolation between
 //! grid frequencies), so a block is computed with one neighbour more on each side and cut.
 
-use groundvib_engine::railway::RailwayConfig;
+use groundvib_engine::model::railway::RailwayConfig;
 use groundvib_engine::spectrum::F_MAX_HZ;
 use groundvib_engine::{Curve, Error, FrequencyGrid, Method, Model, Params};
 use groundvib_wasm_shared::convert::{

@@ -36,10 +36,10 @@ mod pins;
 mod receivers;
 pub mod scene;
 
-use groundvib_engine::criteria::{Shape, CRITERIA};
+use groundvib_engine::assess::criteria::{Shape, CRITERIA};
+use groundvib_engine::model::railway::{RailField, RailwayConfig, RAILWAY_FIELDS};
+use groundvib_engine::model::road::{IsoClass, TrackClass};
 use groundvib_engine::presets::PresetKind;
-use groundvib_engine::railway::{RailField, RailwayConfig, RAILWAY_FIELDS};
-use groundvib_engine::road::{IsoClass, TrackClass};
 use groundvib_engine::Curve;
 use groundvib_wasm_shared::canvas::Surface;
 use groundvib_wasm_shared::convert::{self, to_js_error};

@@ -4,8 +4,8 @@
 //! the shared crate, where every module (this one, the teaching and the measured-data
 //! modules) checks them.
 
-use groundvib_engine::analysis::DEFAULT_SEGMENT;
-use groundvib_engine::simulation::{SIM_LENGTH_RANGE_M, SIM_MAX_REALISATIONS};
+use groundvib_engine::measured::analysis::DEFAULT_SEGMENT;
+use groundvib_engine::model::simulation::{SIM_LENGTH_RANGE_M, SIM_MAX_REALISATIONS};
 use groundvib_engine::spectrum::{F_MAX_HZ, F_MIN_HZ, MAX_POINTS};
 use groundvib_engine::{Convention, Quantity};
 use groundvib_wasm_shared::convert::to_js;
@@ -144,7 +144,7 @@ pub fn traffic_limits() -> JsValue {
         axles_max: f64,
     }
     to_js(&Out {
-        axles_default: groundvib_engine::traffic::DEFAULT_AXLES_PER_VEHICLE,
-        axles_max: groundvib_engine::traffic::MAX_AXLES_PER_VEHICLE,
+        axles_default: groundvib_engine::model::traffic::DEFAULT_AXLES_PER_VEHICLE,
+        axles_max: groundvib_engine::model::traffic::MAX_AXLES_PER_VEHICLE,
     })
 }

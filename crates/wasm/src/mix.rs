@@ -6,7 +6,7 @@
 use groundvib_chart::palette::station_color;
 use groundvib_chart::Dash;
 use groundvib_engine::format::sig4;
-use groundvib_engine::mix::{Mix, StreamSpec};
+use groundvib_engine::model::mix::{Mix, StreamSpec};
 use groundvib_engine::{Curve, Params};
 use groundvib_wasm_shared::convert::{self, params_from_js, to_js_error};
 use groundvib_wasm_shared::mix::specs_from_js;
@@ -127,7 +127,7 @@ mod tests {
             .iter()
             .map(|it| it.request().unwrap().curve())
             .collect();
-        let total = groundvib_engine::mix::total(&parts).unwrap();
+        let total = groundvib_engine::model::mix::total(&parts).unwrap();
         let grid = FrequencyGrid::log_spaced(o.fmin, o.fmax, o.points).unwrap();
         let (want, alone) = mix.curves(
             &grid,
@@ -141,7 +141,7 @@ mod tests {
             let sum = alone[0].psd[i] + alone[1].psd[i];
             assert!((a - sum).abs() <= 1e-9 * sum.abs());
         }
-        assert!(groundvib_engine::mix::total(&[]).is_none());
+        assert!(groundvib_engine::model::mix::total(&[]).is_none());
         assert_eq!(
             stream_label(1, &specs[1], &mix.streams()[1].params),
             "stream 2: truck, 150 veh/h × 5 axles (u0 = 144 m)"

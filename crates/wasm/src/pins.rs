@@ -5,8 +5,8 @@
 use groundvib_chart::palette;
 use groundvib_chart::Dash;
 use groundvib_engine::format::sig4;
+use groundvib_engine::model::railway::RailwayConfig;
 use groundvib_engine::params::{spec, KEYS};
-use groundvib_engine::railway::RailwayConfig;
 use groundvib_engine::spectrum::convert_psd;
 use groundvib_engine::{Convention, Curve, Params, Quantity};
 use groundvib_wasm_shared::convert::{self, option_error, to_js_error};

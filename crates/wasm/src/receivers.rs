@@ -6,8 +6,8 @@
 use groundvib_chart::palette;
 use groundvib_chart::Dash;
 use groundvib_engine::format::sig4;
+use groundvib_engine::model::railway::RailwayConfig;
 use groundvib_engine::params;
-use groundvib_engine::railway::RailwayConfig;
 use groundvib_engine::{Curve, Params};
 use groundvib_wasm_shared::convert::{option_error, to_js_error};
 use groundvib_wasm_shared::psd_plot::{self, Role, Series};

@@ -28,8 +28,8 @@
 use groundvib_chart::palette::station_color;
 use groundvib_chart::Dash;
 use groundvib_engine::format::sig4;
-use groundvib_engine::mix::{Mix, StreamSpec, MAX_STREAMS};
-use groundvib_engine::railway::RailwayConfig;
+use groundvib_engine::model::mix::{Mix, StreamSpec, MAX_STREAMS};
+use groundvib_engine::model::railway::RailwayConfig;
 use groundvib_engine::spectrum::convert_psd;
 use groundvib_engine::{Curve, Model, Params, RawParams, Warning};
 use groundvib_wasm_shared::convert::{
@@ -243,7 +243,7 @@ impl Scene {
             if streams.len() != m.streams().len() {
                 return Err(convert::state_error("a stream of the mix was not computed"));
             }
-            curve = groundvib_engine::mix::total(&streams);
+            curve = groundvib_engine::model::mix::total(&streams);
             extra = mix::stream_lines(m, &self.mix_specs, &streams);
         }
         let curve = curve.ok_or_else(|| convert::state_error("no main curve"))?;

@@ -3,7 +3,7 @@
 
 use std::fmt::Write as _;
 
-use groundvib_engine::site::{analyze as analyze_site, SiteOptions, StationRecord};
+use groundvib_engine::measured::site::{analyze as analyze_site, SiteOptions, StationRecord};
 use serde_json::Value;
 
 use super::measured::{check_segment, distances, positive_opt, read_table, time_series};

@@ -2,9 +2,11 @@
 
 use std::fmt::Write as _;
 
-use groundvib_engine::bands::{model_band_rms, velocity_level_db, V_REF_ISO_M_S, V_REF_VDB_M_S};
-use groundvib_engine::criteria::Criterion;
-use groundvib_engine::solve::{criterion_margin, Margin};
+use groundvib_engine::assess::bands::{
+    model_band_rms, velocity_level_db, V_REF_ISO_M_S, V_REF_VDB_M_S,
+};
+use groundvib_engine::assess::criteria::Criterion;
+use groundvib_engine::assess::solve::{criterion_margin, Margin};
 use groundvib_engine::{Error, Quantity};
 use serde_json::Value;
 

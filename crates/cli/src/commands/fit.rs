@@ -1,8 +1,8 @@
 //! `groundvib fit`: least-squares `v_R`, `D` (and `K`) from spectra at several distances.
 
-use groundvib_engine::analysis::welch;
-use groundvib_engine::fit::{fit, FitOptions, Spreading, Station};
-use groundvib_engine::table::SpectrumTable;
+use groundvib_engine::measured::analysis::welch;
+use groundvib_engine::measured::fit::{fit, FitOptions, Spreading, Station};
+use groundvib_engine::measured::table::SpectrumTable;
 use groundvib_engine::Convention;
 use serde_json::Value;
 

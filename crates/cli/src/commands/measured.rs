@@ -8,9 +8,9 @@
 use std::io::Read;
 use std::path::Path;
 
-use groundvib_engine::analysis::WelchOptions;
-use groundvib_engine::source::{SourceKind, SourceSpectrum};
-use groundvib_engine::table::{SpectrumTable, Table, TableReader, TimeSeries};
+use groundvib_engine::measured::analysis::WelchOptions;
+use groundvib_engine::measured::source::{SourceKind, SourceSpectrum};
+use groundvib_engine::measured::table::{SpectrumTable, Table, TableReader, TimeSeries};
 use groundvib_engine::Convention;
 
 use crate::args::{SourceArgs, SourceKindArg};

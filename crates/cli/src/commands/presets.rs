@@ -1,8 +1,8 @@
 //! `groundvib presets`: the presets (vehicles, rail vehicle, soils) with their sources, and
 //! the track classes, as JSON.
 
+use groundvib_engine::model::road::TrackClass;
 use groundvib_engine::presets;
-use groundvib_engine::road::TrackClass;
 use serde_json::Value;
 
 use crate::output::{json_value, object, pretty_json, Failure, Output};

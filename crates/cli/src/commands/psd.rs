@@ -5,14 +5,14 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use groundvib_engine::halfspace::HalfSpace;
+use groundvib_engine::assess::uncertainty::{percentile_band, Percentiles, Vary};
+use groundvib_engine::measured::source::SourceKind;
+use groundvib_engine::model::halfspace::HalfSpace;
+use groundvib_engine::model::railway::{Railway, RailwayConfig};
+use groundvib_engine::model::road::TrackClass;
+use groundvib_engine::model::train;
 use groundvib_engine::presets;
-use groundvib_engine::railway::{Railway, RailwayConfig};
-use groundvib_engine::road::TrackClass;
-use groundvib_engine::source::SourceKind;
 use groundvib_engine::spectrum::{F_MAX_HZ, F_MIN_HZ};
-use groundvib_engine::train;
-use groundvib_engine::uncertainty::{percentile_band, Percentiles, Vary};
 use groundvib_engine::{Curve, Error, FrequencyGrid, Method, Model, Params};
 use serde_json::Value;
 

@@ -1,7 +1,7 @@
 //! `groundvib report`: a summary for a report (Markdown or JSON).
 
-use groundvib_engine::criteria::Criterion;
-use groundvib_engine::report::Report;
+use groundvib_engine::assess::criteria::Criterion;
+use groundvib_engine::assess::report::Report;
 use groundvib_engine::Error;
 
 use crate::args::{ReportArgs, ReportFormat};

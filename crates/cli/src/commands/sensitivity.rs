@@ -1,6 +1,6 @@
 //! `groundvib sensitivity`: the elasticity of the band RMS to every parameter (JSON).
 
-use groundvib_engine::uncertainty::elasticities;
+use groundvib_engine::assess::uncertainty::elasticities;
 use serde_json::Value;
 
 use crate::args::SensitivityArgs;

@@ -3,7 +3,7 @@
 
 use std::fmt::Write as _;
 
-use groundvib_engine::simulation::{chi2_band, realisation_seed, Simulation};
+use groundvib_engine::model::simulation::{chi2_band, realisation_seed, Simulation};
 use groundvib_engine::Error;
 use serde_json::Value;
 

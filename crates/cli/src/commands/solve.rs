@@ -1,7 +1,7 @@
 //! `groundvib solve`: the largest speed, the smallest distance or the largest flow at which a
 //! criterion is just met (JSON).
 
-use groundvib_engine::solve::{solve, Unsolved, Variable};
+use groundvib_engine::assess::solve::{solve, Unsolved, Variable};
 use serde_json::Value;
 
 use crate::args::{SolveArgs, SolveFor};

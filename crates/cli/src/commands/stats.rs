@@ -1,6 +1,6 @@
 //! `groundvib stats`: time statistics of the ground motion from its PSD (JSON).
 
-use groundvib_engine::stats::TimeStats;
+use groundvib_engine::assess::stats::TimeStats;
 use groundvib_engine::Error;
 use serde_json::Value;
 

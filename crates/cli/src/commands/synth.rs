@@ -3,8 +3,8 @@
 
 use std::fmt::Write as _;
 
+use groundvib_engine::assess::synthesis;
 use groundvib_engine::spectrum::{F_MAX_HZ, F_MIN_HZ};
-use groundvib_engine::synthesis;
 use groundvib_engine::{Convention, FrequencyGrid, Method, Model};
 use serde_json::Value;
 

@@ -21,11 +21,11 @@
 
 use std::path::{Path, PathBuf};
 
-use groundvib_engine::mix::StreamSpec;
+use groundvib_engine::model::mix::StreamSpec;
+use groundvib_engine::model::railway::RailwayConfig;
+use groundvib_engine::model::traffic::MAX_AXLES_PER_VEHICLE;
 use groundvib_engine::params;
 use groundvib_engine::presets::{self, PresetKind};
-use groundvib_engine::railway::RailwayConfig;
-use groundvib_engine::traffic::MAX_AXLES_PER_VEHICLE;
 use groundvib_engine::{Convention, Error, Params, Quantity, RawParams};
 use serde_json::{Map, Value};
 
@@ -485,7 +485,7 @@ fn traffic(v: &Value, raw: &RawParams) -> Result<Option<f64>, String> {
     }
     if let Some(x) = map.get("flow_veh_h") {
         let flow = number(x, "view.traffic.flow_veh_h")?;
-        let k = axles.unwrap_or(groundvib_engine::traffic::DEFAULT_AXLES_PER_VEHICLE);
+        let k = axles.unwrap_or(groundvib_engine::model::traffic::DEFAULT_AXLES_PER_VEHICLE);
         let want = raw.v * 3600.0 / (raw.u0 * k);
         if !agree(flow, want) {
             return Err(format!(

@@ -3,8 +3,8 @@
 
 use std::path::Path;
 
-use groundvib_engine::mix::{Mix, StreamSpec, VEHICLE_KEYS};
-use groundvib_engine::traffic;
+use groundvib_engine::model::mix::{Mix, StreamSpec, VEHICLE_KEYS};
+use groundvib_engine::model::traffic;
 use groundvib_engine::{Error, Params, Warning};
 use serde_json::Value;
 

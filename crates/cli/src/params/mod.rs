@@ -13,13 +13,13 @@ pub mod mix;
 
 use std::path::Path;
 
-use groundvib_engine::criteria::{Criterion, CRITERIA};
-use groundvib_engine::mix::Mix;
+use groundvib_engine::assess::criteria::{Criterion, CRITERIA};
+use groundvib_engine::model::mix::Mix;
+use groundvib_engine::model::railway::{Railway, RailwayConfig};
+use groundvib_engine::model::road::IsoClass;
+use groundvib_engine::model::traffic;
 use groundvib_engine::params::{self, apply_assignment};
 use groundvib_engine::presets;
-use groundvib_engine::railway::{Railway, RailwayConfig};
-use groundvib_engine::road::IsoClass;
-use groundvib_engine::traffic;
 use groundvib_engine::{Model, Params, RawParams};
 
 use crate::args::{ModelArgs, ParamArgs, QuantityArg, SpectrumArg};

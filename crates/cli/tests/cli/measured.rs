@@ -215,7 +215,7 @@ fn method_ii_force_table_times_eq13() {
         "a=30",
     ]);
     let p = Params::paper().with("a", 30.0).unwrap();
-    let hs = groundvib_engine::halfspace::HalfSpace::new(&p);
+    let hs = groundvib_engine::model::halfspace::HalfSpace::new(&p);
     for (fi, gi) in f.iter().zip(&g) {
         let w = TAU * fi;
         let want = hs.frf_literal(30.0, w).norm_sqr() * 2e6 * w.powi(4);

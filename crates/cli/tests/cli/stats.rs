@@ -2,7 +2,7 @@
 //! statistics of the model's exact moments, the exceedance probability with `--level`, and
 //! bad durations, levels and bands named.
 
-use groundvib_engine::stats::TimeStats;
+use groundvib_engine::assess::stats::TimeStats;
 use groundvib_engine::{Model, Params, Quantity, RawParams};
 
 use crate::common::{input_error, json, ok, rel};

@@ -7,11 +7,11 @@
 //! Not part of the engine: nothing outside the benchmarks and examples uses it.
 #![allow(dead_code)]
 
+use groundvib_engine::model::vehicle::Vehicle;
 use groundvib_engine::quad::{Integral, Map, Segment};
 use groundvib_engine::tolerances::{
     FEATURE_KEEP_FRACTION, GROUND_MAX_EVALS, ROUGHNESS_CORE_FRACTION, TAIL_EXPONENT,
 };
-use groundvib_engine::vehicle::Vehicle;
 use groundvib_engine::{Convention, Curve, FrequencyGrid, Model, Quantity};
 
 const TAU: f64 = core::f64::consts::TAU;

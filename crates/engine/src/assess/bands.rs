@@ -42,7 +42,7 @@ impl Band {
     /// The band with number `index`.
     ///
     /// ```
-    /// use groundvib_engine::bands::Band;
+    /// use groundvib_engine::assess::bands::Band;
     /// let b = Band::new(-20); // the 10 Hz band
     /// assert_eq!(b.nominal_hz, 10.0);
     /// assert!((b.lower_hz - 8.9125).abs() < 1e-4 && (b.upper_hz - 11.2202).abs() < 1e-4);
@@ -78,7 +78,7 @@ fn round_sig(x: f64, digits: i32) -> f64 {
 /// `f_lo > f_hi`.
 ///
 /// ```
-/// use groundvib_engine::bands::third_octave_bands;
+/// use groundvib_engine::assess::bands::third_octave_bands;
 /// let b = third_octave_bands(1.0, 80.0).unwrap();
 /// let nominal: Vec<f64> = b.iter().map(|b| b.nominal_hz).collect();
 /// assert_eq!(nominal[..4], [1.0, 1.25, 1.6, 2.0]);
@@ -156,7 +156,7 @@ pub fn curve_band_rms(curve: &Curve) -> Vec<BandRms> {
 /// Velocity level `20 log10(v_rms/v_ref)`, dB; `−∞` for zero.
 ///
 /// ```
-/// use groundvib_engine::bands::{velocity_level_db, V_REF_ISO_M_S, V_REF_VDB_M_S};
+/// use groundvib_engine::assess::bands::{velocity_level_db, V_REF_ISO_M_S, V_REF_VDB_M_S};
 /// assert!((velocity_level_db(1e-6, V_REF_ISO_M_S) - 60.0).abs() < 1e-12);
 /// // 72 VdB, the FTA's residential criterion for frequent events, is about 0.1 mm/s.
 /// assert!((velocity_level_db(1.01119e-4, V_REF_VDB_M_S) - 72.0).abs() < 1e-3);

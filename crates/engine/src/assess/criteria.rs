@@ -209,7 +209,7 @@ impl Criterion {
     /// outside the curve's frequency range (and always for [`Shape::Overall`]).
     ///
     /// ```
-    /// use groundvib_engine::criteria::Criterion;
+    /// use groundvib_engine::assess::criteria::Criterion;
     /// let c = Criterion::by_id("fta-residential-night").unwrap();
     /// let flat = c.band_velocity_m_s(16.0).unwrap();
     /// assert!((flat - 1.01119e-4).abs() < 1e-9);                      // 72 VdB

@@ -18,7 +18,7 @@
 //! DIN 4150-3 is about short-term vibration (events such as blasting or a pile driver's
 //! blows) and the largest velocity component at the foundation; a road's PSD is the
 //! long-term average of a random process, so a PPV estimated from it
-//! ([`crate::stats::TimeStats::expected_abs_max`]) is only an indication.
+//! ([`crate::assess::stats::TimeStats::expected_abs_max`]) is only an indication.
 
 use serde::Serialize;
 

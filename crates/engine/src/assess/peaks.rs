@@ -7,14 +7,14 @@
 //!   irregularity factor `α = m2/√(m0 m4)`, by Rice (1944–45) and Cartwright &
 //!   Longuet-Higgins (1956); Rayleigh for `α → 1`, Gaussian for `α → 0`.
 //! * [`synthesis_lines`] and [`SampledRates`]: the spectral moments of the lines of
-//!   [`crate::synthesis::synthesize`] (the record's own spectrum, not an integral of the
+//!   [`crate::assess::synthesis::synthesize`] (the record's own spectrum, not an integral of the
 //!   curve) and the rates expected in the *sampled* record, which misses maxima closer
 //!   together than one step.
 //!
 //! All rates are in Hz (per second), heights in the record's unit.
 
+use crate::assess::stats::Moments;
 use crate::error::Error;
-use crate::stats::Moments;
 
 const TAU: f64 = core::f64::consts::TAU;
 
@@ -52,14 +52,14 @@ impl RecordCounts {
 
 /// Count the zero up-crossings and the local maxima of samples `x` taken every `dt_s`
 /// seconds, with the RMS (about zero) and the largest value and magnitude. The level is
-/// zero, the mean of a record from [`crate::synthesis`] (whose DC term is zero).
+/// zero, the mean of a record from [`crate::assess::synthesis`] (whose DC term is zero).
 ///
 /// # Errors
 /// [`Error::InvalidRecord`] for fewer than 3 samples, a non-finite sample, or a step that is
 /// not finite and positive.
 ///
 /// ```
-/// use groundvib_engine::peaks::count_record;
+/// use groundvib_engine::assess::peaks::count_record;
 /// // Two periods of a sine, 16 samples per period, started just after a maximum's phase.
 /// let x: Vec<f64> = (0..32).map(|i| (std::f64::consts::TAU * (i as f64 + 0.3) / 16.0).sin()).collect();
 /// let c = count_record(&x, 1.0 / 16.0).unwrap();
@@ -143,7 +143,7 @@ pub fn normal_cdf(x: f64) -> f64 {
 /// ([`peak_density_of`]).
 ///
 /// ```
-/// use groundvib_engine::peaks::peak_density;
+/// use groundvib_engine::assess::peaks::peak_density;
 /// let rayleigh = |x: f64| x * (-x * x / 2.0).exp();
 /// assert!((peak_density(1.3, 1.0) - rayleigh(1.3)).abs() < 1e-15);
 /// assert_eq!(peak_density(-0.5, 1.0), 0.0);
@@ -168,7 +168,7 @@ pub fn peak_density_of(x: f64, sigma: f64, alpha: f64) -> f64 {
     peak_density(x / sigma, alpha) / sigma
 }
 
-/// The spectral lines of [`crate::synthesis::synthesize`] of `n` samples at `sample_rate_hz`
+/// The spectral lines of [`crate::assess::synthesis::synthesize`] of `n` samples at `sample_rate_hz`
 /// with the one-sided PSD `psd`: their moments `m_k = Σ (2πf_j)^k G(f_j) Δf` (the record's
 /// own spectrum: the curve up to the Nyquist frequency, as a sum over the lines) and the
 /// correlation coefficients `ρ1, ρ2` of samples one and two steps apart,
@@ -251,8 +251,8 @@ impl SampledRates {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::stats::TimeStats;
-    use crate::synthesis::synthesize;
+    use crate::assess::stats::TimeStats;
+    use crate::assess::synthesis::synthesize;
     use crate::tolerances::{
         TEST_COUNT_STANDARD_ERRORS, TEST_PEAK_DENSITY_ABS, TEST_RECORD_STAT_REL,
     };

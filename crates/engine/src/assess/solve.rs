@@ -50,9 +50,9 @@ impl Margin {
 /// inside its frequency range has an undefined margin (`NaN`, no worst band).
 ///
 /// ```
-/// use groundvib_engine::bands::{third_octave_bands, BandRms};
-/// use groundvib_engine::criteria::Criterion;
-/// use groundvib_engine::solve::criterion_margin;
+/// use groundvib_engine::assess::bands::{third_octave_bands, BandRms};
+/// use groundvib_engine::assess::criteria::Criterion;
+/// use groundvib_engine::assess::solve::criterion_margin;
 /// // 0.2 mm/s in every band from 8 to 80 Hz against 72 VdB (0.101 mm/s): 5.9 dB over.
 /// let bands: Vec<BandRms> = third_octave_bands(8.0, 80.0).unwrap().into_iter()
 ///     .map(|band| BandRms { band, rms: 2e-4 }).collect();

@@ -77,7 +77,7 @@ impl Moments {
     ///
     /// ```
     /// use groundvib_engine::spectrum::{Convention, Curve, Quantity};
-    /// use groundvib_engine::stats::Moments;
+    /// use groundvib_engine::assess::stats::Moments;
     /// // A flat one-sided PSD of 2 per Hz from 1 to 3 Hz: m0 = 2 × 2 = 4,
     /// // m2 = 2 (2π)² (3³ − 1³)/3.
     /// let c = Curve { frequency_hz: vec![1.0, 3.0], psd: vec![2.0, 2.0], unit: String::new(),
@@ -187,7 +187,7 @@ impl TimeStats {
     /// finite and positive (a PSD that is zero over the band).
     ///
     /// ```
-    /// use groundvib_engine::stats::{Moments, TimeStats};
+    /// use groundvib_engine::assess::stats::{Moments, TimeStats};
     /// // A narrow band at 5 Hz with unit variance: ν0 = 5 Hz, so over 100 s ν0T = 500 and
     /// // the expected maximum is σ(√(2 ln 500) + 0.5772/√(2 ln 500)) = 3.6892.
     /// let w = 2.0 * std::f64::consts::PI * 5.0;
@@ -254,7 +254,7 @@ impl TimeStats {
     /// particle velocity (PPV), the largest absolute velocity of a record.
     ///
     /// ```
-    /// use groundvib_engine::stats::{Moments, TimeStats};
+    /// use groundvib_engine::assess::stats::{Moments, TimeStats};
     /// let w = 2.0 * std::f64::consts::PI * 5.0;
     /// let m = Moments { m0: 1.0, m1: w, m2: w * w, m4: w.powi(4), band_hz: (4.9, 5.1) };
     /// let s = TimeStats::new(&m, 100.0).unwrap();

@@ -28,7 +28,7 @@ pub const MAX_SYNTH_SAMPLES: usize = 1 << 24;
 /// [`MAX_SYNTH_SAMPLES`], or the sample rate is not finite and positive.
 ///
 /// ```
-/// use groundvib_engine::synthesis::synthesize;
+/// use groundvib_engine::assess::synthesis::synthesize;
 /// // White noise of one-sided level 2e-3 per Hz at 1 kHz: variance ≈ G·fs/2 = 1.
 /// let r = synthesize(|_| 2e-3, 1000.0, 1 << 16, 7).unwrap();
 /// let var = r.samples().iter().map(|x| x * x).sum::<f64>() / r.len() as f64;
@@ -87,7 +87,7 @@ pub fn synthesize(
 ///
 /// ```
 /// use groundvib_engine::{Convention, FrequencyGrid, Method, Model, Params, Quantity};
-/// use groundvib_engine::synthesis::from_curve;
+/// use groundvib_engine::assess::synthesis::from_curve;
 /// let m = Model::new(&Params::paper());
 /// let grid = FrequencyGrid::log_spaced(0.5, 50.0, 200).unwrap();
 /// let c = m.curve(&grid, Quantity::Acceleration, Convention::OneSidedHz, Method::ClosedForm);
@@ -109,7 +109,7 @@ pub fn from_curve(
 ///
 /// ```
 /// use groundvib_engine::spectrum::{Convention, Curve, Quantity};
-/// use groundvib_engine::synthesis::curve_psd;
+/// use groundvib_engine::assess::synthesis::curve_psd;
 /// let c = Curve { frequency_hz: vec![1.0, 4.0], psd: vec![4.0, 1.0], unit: String::new(),
 ///     quantity: Quantity::Velocity, convention: Convention::OneSidedHz,
 ///     evaluations: vec![], converged: true, cell_averaged: false };
@@ -147,8 +147,8 @@ pub fn curve_psd(curve: &crate::Curve) -> impl Fn(f64) -> f64 + '_ {
 /// [`Error::InvalidRecord`] if the sample rate does not round to 1 Hz ..= 4 294 967 295 Hz.
 ///
 /// ```
-/// use groundvib_engine::analysis::Record;
-/// use groundvib_engine::synthesis::to_wav;
+/// use groundvib_engine::measured::analysis::Record;
+/// use groundvib_engine::assess::synthesis::to_wav;
 /// let r = Record::new((0..64).map(|i| (i as f64).sin() * 1e-3).collect(), 200.0).unwrap();
 /// let (bytes, scale) = to_wav(&r).unwrap();
 /// assert_eq!(&bytes[..4], b"RIFF");

@@ -51,7 +51,7 @@ impl Vary {
     /// log range that is not positive.
     ///
     /// ```
-    /// use groundvib_engine::uncertainty::Vary;
+    /// use groundvib_engine::assess::uncertainty::Vary;
     /// let v = Vary::parse("damping=0.001..0.003:log").unwrap();
     /// assert_eq!((v.key.as_str(), v.lo, v.hi, v.log), ("damping", 0.001, 0.003, true));
     /// assert!(Vary::parse("v=30..20").is_err());
@@ -269,7 +269,7 @@ fn sample_curves(
 /// As [`latin_hypercube`].
 ///
 /// ```
-/// use groundvib_engine::uncertainty::{percentile_band, Vary};
+/// use groundvib_engine::assess::uncertainty::{percentile_band, Vary};
 /// use groundvib_engine::{Convention, FrequencyGrid, Params, Quantity};
 /// let grid = FrequencyGrid::from_hz(vec![2.0, 8.5]).unwrap();
 /// let vary = [Vary::parse("damping=0.001..0.003").unwrap()];
@@ -335,7 +335,7 @@ pub fn percentile_band(
 /// [`Error::InvalidFrequencies`] for a bad band.
 ///
 /// ```
-/// use groundvib_engine::uncertainty::elasticities;
+/// use groundvib_engine::assess::uncertainty::elasticities;
 /// use groundvib_engine::{Params, Quantity};
 /// let e = elasticities(&Params::paper(), None, Quantity::Velocity, 1.0, 30.0).unwrap();
 /// let s_y0 = e.iter().find(|x| x.0 == "s_y0").unwrap().1.unwrap();

@@ -53,7 +53,7 @@ impl Record {
     /// non-finite value) or `sample_rate_hz` (not finite or not positive).
     ///
     /// ```
-    /// use groundvib_engine::analysis::Record;
+    /// use groundvib_engine::measured::analysis::Record;
     /// assert!(Record::new(vec![0.0; 16], 100.0).is_ok());
     /// assert!(Record::new(vec![0.0; 15], 100.0).is_err());
     /// assert!(Record::new(vec![0.0; 16], 0.0).is_err());
@@ -337,7 +337,7 @@ fn welch_core(
 /// or `overlap` (outside `[0, 0.95]`).
 ///
 /// ```
-/// use groundvib_engine::analysis::{welch, Record, WelchOptions};
+/// use groundvib_engine::measured::analysis::{welch, Record, WelchOptions};
 /// let x: Vec<f64> = (0..256).map(|i| (i as f64 * 0.7).sin()).collect();
 /// let s = welch(&Record::new(x, 100.0).unwrap(), &WelchOptions::default()).unwrap();
 /// assert_eq!(s.segment, 256);
@@ -568,7 +568,7 @@ pub fn attenuation_coefficient(sigma0: f64, l0: f64, sigma_y: f64, ly: f64) -> R
 /// [`Error::InvalidRecord`] naming the argument that is not finite and positive.
 ///
 /// ```
-/// let g0 = groundvib_engine::analysis::shear_modulus(180.38, 1982.0, 1.0695012).unwrap();
+/// let g0 = groundvib_engine::measured::analysis::shear_modulus(180.38, 1982.0, 1.0695012).unwrap();
 /// assert!((g0 / 1e6 - 68.9).abs() < 0.1);
 /// ```
 pub fn shear_modulus(v_r: f64, rho: f64, f_re: f64) -> Result<f64, Error> {

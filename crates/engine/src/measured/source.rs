@@ -64,7 +64,7 @@ impl SourceSpectrum {
     /// [`Error::InvalidSpectrum`] naming the row (0-based) and the offending value.
     ///
     /// ```
-    /// use groundvib_engine::source::{SourceKind, SourceSpectrum};
+    /// use groundvib_engine::measured::source::{SourceKind, SourceSpectrum};
     /// use groundvib_engine::Convention;
     /// let s = SourceSpectrum::new(vec![1.0, 10.0], vec![1.0, 100.0], Convention::OneSidedHz, SourceKind::Force).unwrap();
     /// // A straight line on log-log axes: G ∝ f².

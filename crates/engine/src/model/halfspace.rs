@@ -98,7 +98,7 @@ impl HalfSpace {
     /// Eq. (13) as printed: `exp(−Dω²r/2v_R) C(ω) H0⁽²⁾(ωr/v_R)`, m/N.
     ///
     /// ```
-    /// use groundvib_engine::{Params, halfspace::HalfSpace};
+    /// use groundvib_engine::{Params, model::halfspace::HalfSpace};
     /// let h = HalfSpace::new(&Params::paper());
     /// let w = 2.0 * std::f64::consts::PI * 5.0;
     /// // Far field: |H| ≈ |C| sqrt(2/(πkr)) e^{-αr}

@@ -45,7 +45,7 @@ impl StreamSpec {
     /// Checked by [`Mix::new`].
     ///
     /// ```
-    /// use groundvib_engine::mix::StreamSpec;
+    /// use groundvib_engine::model::mix::StreamSpec;
     /// let cars = StreamSpec::of_preset("car", 1200.0, 2.0);
     /// assert_eq!(cars.preset.as_deref(), Some("car"));
     /// assert!(cars.label.is_none() && cars.values.is_empty());
@@ -95,7 +95,7 @@ impl Mix {
     /// range, a bad flow or axle count (or an axle spacing out of range).
     ///
     /// ```
-    /// use groundvib_engine::mix::{Mix, StreamSpec};
+    /// use groundvib_engine::model::mix::{Mix, StreamSpec};
     /// use groundvib_engine::Params;
     /// let cars = StreamSpec::of_preset("car", 1200.0, 2.0);
     /// let mix = Mix::new(&Params::paper(), &[cars]).unwrap();

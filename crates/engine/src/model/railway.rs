@@ -17,7 +17,7 @@ use crate::model::train::{Train, TrainStream};
 use crate::params::Params;
 use crate::presets::MANCHESTER;
 
-// At its old path too (`groundvib_engine::railway::track_class`).
+// At its old path too (`groundvib_engine::model::railway::track_class`).
 pub use crate::model::track::track_class;
 
 /// A railway in place of the road: the track-irregularity spectrum, the train stream and the
@@ -180,7 +180,7 @@ pub const DEFAULT_TRACK: TrackClass = TrackClass::Fra(4);
 /// validates it with the parameters.
 ///
 /// ```
-/// use groundvib_engine::railway::RailwayConfig;
+/// use groundvib_engine::model::railway::RailwayConfig;
 /// use groundvib_engine::{Model, Params};
 /// let mut cfg = RailwayConfig::default();
 /// cfg.assign("track=german-high").unwrap();

@@ -6,7 +6,8 @@
 
 use crate::params::Params;
 
-// The track types at their old paths (`groundvib_engine::road::TrackClass`, …).
+// The track types at their old paths (`groundvib_engine::model::road::TrackClass`, …), now in
+// [`crate::model::track`].
 #[doc(no_inline)]
 pub use crate::model::track::{
     TrackClass, TrackSpectrum, FRA_A_V_CM2, FRA_K, FRA_OMEGA_C, GERMAN_A_V, GERMAN_OMEGA_C,
@@ -59,7 +60,7 @@ impl Road {
     /// Infinite at `γ = 0` (the integrals of the engine never evaluate it there).
     ///
     /// ```
-    /// use groundvib_engine::{Params, road::Road};
+    /// use groundvib_engine::{Params, model::road::Road};
     /// let r = Road::new(&Params::paper());
     /// assert!((r.psd(1.0) - 0.318e-6).abs() < 1e-18);
     /// assert!((r.psd(-2.0) - 0.318e-6 / 4.0).abs() < 1e-18);
@@ -139,7 +140,7 @@ impl IsoClass {
     /// `S_y0 = G_d(n0) (2π n0)² / (4π)`.
     ///
     /// ```
-    /// use groundvib_engine::road::IsoClass;
+    /// use groundvib_engine::model::road::IsoClass;
     /// assert!((IsoClass::A.s_y0() - 5.0265e-7).abs() < 1e-10);
     /// assert!((IsoClass::C.s_y0() / IsoClass::A.s_y0() - 16.0).abs() < 1e-12);
     /// ```

@@ -26,7 +26,7 @@
 //!
 //! `w(t) = Σ_{s≠0} d_s e^{iω_s t}`, `d_s = 2π m_{−s} Σ_k G(a, β_k − ω_s/v, ω_s) z_k`
 //!
-//! with `G` the closed-form transform of eq. 5.1 ([`crate::halfspace::HalfSpace::transform_closed`]).
+//! with `G` the closed-form transform of eq. 5.1 ([`crate::model::halfspace::HalfSpace::transform_closed`]).
 //! The periodogram of the record is `Ŝ(ω_s) = T|d_s|²/2π` (two-sided per rad/s, displacement),
 //! whose expectation is the wavenumber integral of eq. 6 as a sum with step `Δβ = 2π/L`.
 //!
@@ -390,7 +390,7 @@ fn poisson(rng: &mut ChaCha8Rng, mean: f64) -> usize {
 /// gives the same realisations in both.
 ///
 /// ```
-/// use groundvib_engine::simulation::realisation_seed;
+/// use groundvib_engine::model::simulation::realisation_seed;
 /// assert_eq!(realisation_seed(1, 0), realisation_seed(1, 0));
 /// assert_ne!(realisation_seed(1, 0), realisation_seed(1, 1));
 /// assert_ne!(realisation_seed(1, 0), realisation_seed(2, 0));
@@ -410,7 +410,7 @@ pub fn realisation_seed(seed: u64, i: u64) -> u64 {
 /// (accurate to about 1 % for `ν ≥ 3`).
 ///
 /// ```
-/// use groundvib_engine::simulation::chi2_band;
+/// use groundvib_engine::model::simulation::chi2_band;
 /// // 64 realisations: ν = 128/3; scipy.stats.chi2.ppf gives 0.62163 and 1.46686.
 /// let (lo, hi) = chi2_band(64, 0.95);
 /// assert!((lo - 0.62163).abs() < 1e-3 && (hi - 1.46686).abs() < 1e-3);

@@ -9,7 +9,7 @@ use crate::model::road::Road;
 use crate::model::vehicle::Vehicle;
 use crate::params::Params;
 
-// At its old path too (`groundvib_engine::traffic::sinc`).
+// At its old path too (`groundvib_engine::model::traffic::sinc`).
 pub use crate::model::patch::sinc;
 
 /// The stream of axles: speed, spacing and mass statistics.
@@ -43,7 +43,7 @@ pub const MAX_AXLES_PER_VEHICLE: f64 = 100.0;
 /// or `axles` unless it is a whole number from 1 to [`MAX_AXLES_PER_VEHICLE`].
 ///
 /// ```
-/// use groundvib_engine::traffic::axle_spacing_from_flow;
+/// use groundvib_engine::model::traffic::axle_spacing_from_flow;
 /// // 1200 two-axle vehicles an hour at 72 km/h (20 m/s): one axle every 30 m.
 /// assert_eq!(axle_spacing_from_flow(20.0, 1200.0, 2.0).unwrap(), 30.0);
 /// ```
@@ -97,7 +97,7 @@ impl Traffic {
     /// out: it produces no vibration.
     ///
     /// ```
-    /// use groundvib_engine::{Params, traffic::Traffic};
+    /// use groundvib_engine::{Params, model::traffic::Traffic};
     /// let t = Traffic::new(&Params::paper());
     /// let s0 = (8000f64.powi(2) + 2000f64.powi(2)) / (2.0 * std::f64::consts::PI * 50.0);
     /// assert!((t.mass_psd(0.0) / s0 - 1.0).abs() < 1e-15);

@@ -112,7 +112,7 @@ impl Train {
     /// (`bogie_centres_m + axle_m > car_m`).
     ///
     /// ```
-    /// use groundvib_engine::train::Train;
+    /// use groundvib_engine::model::train::Train;
     /// // A 10-car train of 26.4 m cars, bogies 19 m apart, 2.5 m wheelbase, 16 t axles.
     /// let t = Train::uniform(10, 26.4, 19.0, 2.5, 16_000.0, 0.01).unwrap();
     /// assert_eq!(t.axles().len(), 40);

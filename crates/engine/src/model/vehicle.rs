@@ -89,7 +89,7 @@ impl Vehicle {
     /// Complex FRF `H_z̈y(ω)` (1/s²) from road displacement to weighted acceleration (Fig. 2).
     ///
     /// ```
-    /// use groundvib_engine::{Params, vehicle::Vehicle};
+    /// use groundvib_engine::{Params, model::vehicle::Vehicle};
     /// let veh = Vehicle::new(&Params::paper());
     /// // Quasi-static limit: the whole vehicle follows the road, H → −ω²(1 + μ).
     /// let w = 1e-3;
@@ -138,7 +138,7 @@ impl Vehicle {
     /// poles (roots of the quartic `det(s²M + sC + K)`, Durand–Kerner iteration).
     ///
     /// ```
-    /// use groundvib_engine::{Params, vehicle::Vehicle};
+    /// use groundvib_engine::{Params, model::vehicle::Vehicle};
     /// let m = Vehicle::new(&Params::paper()).modes();
     /// assert!((m.undamped_hz[0] - 1.594).abs() < 1e-3);
     /// assert!((m.undamped_hz[1] - 8.559).abs() < 1e-3);

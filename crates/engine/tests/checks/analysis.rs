@@ -1,10 +1,10 @@
-//! Site investigation from records ([`groundvib_engine::analysis`]), checked on synthetic
+//! Site investigation from records ([`groundvib_engine::measured::analysis`]), checked on synthetic
 //! records whose answers are known: seeded white noise (Welch level and its confidence band),
 //! a fractionally delayed and attenuated copy of a band-limited signal (delay and velocity), a
 //! known FIR filter (H1 and coherence), RMS values made with a known attenuation, the paper's
 //! shear modulus, and bad inputs (errors, never panics).
 
-use groundvib_engine::analysis::{
+use groundvib_engine::measured::analysis::{
     attenuation_coefficient, cross_correlation, cross_spectrum, damping_from_attenuation,
     loss_factor, peak_lag, rms, shear_modulus, wave_velocity, welch, Record, WelchOptions, Window,
 };
@@ -336,5 +336,5 @@ fn paper_f_re_is_not_the_elastic_rayleigh_ratio() {
     let elastic = 1.0 / rayleigh_ratio_sq(0.38);
     assert!((elastic - 1.1332).abs() < 1e-4, "{elastic}");
     // The paper's F_RE lies below the incompressible limit 1/x(ν = 1/2) = 1.0957: no ν gives it.
-    assert!(groundvib_engine::site::PAPER_F_RE < 1.0 / rayleigh_ratio_sq(0.5));
+    assert!(groundvib_engine::measured::site::PAPER_F_RE < 1.0 / rayleigh_ratio_sq(0.5));
 }

@@ -1,11 +1,11 @@
-//! One-third-octave bands, levels and criteria ([`groundvib_engine::bands`],
-//! [`groundvib_engine::criteria`]) against hand-computed values.
+//! One-third-octave bands, levels and criteria ([`groundvib_engine::assess::bands`],
+//! [`groundvib_engine::assess::criteria`]) against hand-computed values.
 
-use groundvib_engine::bands::{
+use groundvib_engine::assess::bands::{
     curve_band_rms, model_band_rms, third_octave_bands, velocity_level_db, velocity_of_level, Band,
     V_REF_ISO_M_S, V_REF_VDB_M_S,
 };
-use groundvib_engine::criteria::{Criterion, Shape, CRITERIA};
+use groundvib_engine::assess::criteria::{Criterion, Shape, CRITERIA};
 use groundvib_engine::{Convention, Curve, Model, Params, Quantity};
 
 use crate::common::{rel, TAU};
@@ -167,7 +167,7 @@ fn criteria_curves_follow_their_sources() {
 #[cfg_attr(not(target_arch = "wasm32"), test)]
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn iso_8608_classes_convert_with_equal_mean_squares() {
-    use groundvib_engine::road::{IsoClass, Road, ISO_N0};
+    use groundvib_engine::model::road::{IsoClass, Road, ISO_N0};
     // Class means 16e-6 · 4^k m³ (ISO 8608:1995, Table 1).
     let means: Vec<f64> = IsoClass::ALL.iter().map(|c| c.gd_n0()).collect();
     assert!(rel(means[0], 16e-6) < 1e-15 && rel(means[7], 262_144e-6) < 1e-15);

@@ -2,7 +2,7 @@
 //! direct numerical transform, the literal eq. (13) transform against brute force, literal
 //! against closed form for the ground PSD, and the incoherent line-source (Parseval) identity.
 
-use groundvib_engine::halfspace::{hankel0_2, HalfSpace, LiteralTransform};
+use groundvib_engine::model::halfspace::{hankel0_2, HalfSpace, LiteralTransform};
 use groundvib_engine::quad::{integrate, Map, Segment};
 use groundvib_engine::tolerances::{
     TEST_LITERAL_TRANSFORM_REL, TEST_LITERAL_VS_CLOSED_REL, TEST_PARSEVAL_REL, TEST_TRANSFORM_REL,

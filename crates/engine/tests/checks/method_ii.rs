@@ -1,10 +1,10 @@
-//! Method (ii), eq. (11): a source spectrum times `|H(r,ω)|²` ([`groundvib_engine::source`]).
+//! Method (ii), eq. (11): a source spectrum times `|H(r,ω)|²` ([`groundvib_engine::measured::source`]).
 //!
 //! Reference values are independent of the engine's Bessel routine: `J0(1)` and `Y0(1)` from
 //! Abramowitz & Stegun, Table 9.1, and the far-field form `|H0⁽²⁾(x)|² → 2/(πx)` (A&S 9.2.3).
 
-use groundvib_engine::halfspace::HalfSpace;
-use groundvib_engine::source::{SourceKind, SourceSpectrum};
+use groundvib_engine::measured::source::{SourceKind, SourceSpectrum};
+use groundvib_engine::model::halfspace::HalfSpace;
 use groundvib_engine::{Convention, FrequencyGrid, Params, Quantity};
 
 use crate::common::{rel, TAU};

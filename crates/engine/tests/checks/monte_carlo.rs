@@ -56,10 +56,10 @@
 use std::f64::consts::TAU;
 use std::sync::OnceLock;
 
+use groundvib_engine::model::road::Road;
+use groundvib_engine::model::traffic::{self, Traffic};
+use groundvib_engine::model::vehicle::Vehicle;
 use groundvib_engine::params::Params;
-use groundvib_engine::road::Road;
-use groundvib_engine::traffic::{self, Traffic};
-use groundvib_engine::vehicle::Vehicle;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rustfft::num_complex::Complex64;

@@ -5,11 +5,11 @@
 //! the force, and the presets against values worked out by hand from their sources.
 
 use groundvib_engine::model::railway::Railway;
+use groundvib_engine::model::railway::{RailwayConfig, RAILWAY_FIELDS};
+use groundvib_engine::model::road::{TrackClass, TrackSpectrum};
 use groundvib_engine::model::train::{Train, TrainStream};
 use groundvib_engine::presets::{self, RailPreset};
 use groundvib_engine::quad::{integrate, Map};
-use groundvib_engine::railway::{RailwayConfig, RAILWAY_FIELDS};
-use groundvib_engine::road::{TrackClass, TrackSpectrum};
 use groundvib_engine::tolerances::{GROUND_REL_TOL, TEST_REFERENCE_REL};
 use groundvib_engine::{Convention, FrequencyGrid, Method, Model, Params, Quantity, RawParams};
 

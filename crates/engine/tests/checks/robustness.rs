@@ -6,9 +6,9 @@
 //! huge, tiny).
 
 use groundvib_engine::model::railway::Railway;
+use groundvib_engine::model::road::{TrackClass, TrackSpectrum};
 use groundvib_engine::model::train::{Train, TrainStream};
 use groundvib_engine::params::{KEYS, SPECS};
-use groundvib_engine::road::{TrackClass, TrackSpectrum};
 use groundvib_engine::{Convention, FrequencyGrid, Method, Model, Params, Quantity, RawParams};
 use proptest::prelude::*;
 
@@ -206,7 +206,7 @@ proptest! {
         hi in any_value(),
         bins in 0usize..80,
     ) {
-        use groundvib_engine::fit::{fit, FitOptions, Spreading, Station};
+        use groundvib_engine::measured::fit::{fit, FitOptions, Spreading, Station};
         let stations: Vec<Station> = psd
             .into_iter()
             .enumerate()
@@ -239,10 +239,10 @@ proptest! {
         seg in proptest::option::of(0usize..100),
         overlap in any_value(),
     ) {
-        use groundvib_engine::analysis::{Record, WelchOptions};
-        use groundvib_engine::halfspace::HalfSpace;
-        use groundvib_engine::site::{analyze, SiteOptions, StationRecord};
-        use groundvib_engine::source::{SourceKind, SourceSpectrum};
+        use groundvib_engine::measured::analysis::{Record, WelchOptions};
+        use groundvib_engine::model::halfspace::HalfSpace;
+        use groundvib_engine::measured::site::{analyze, SiteOptions, StationRecord};
+        use groundvib_engine::measured::source::{SourceKind, SourceSpectrum};
         if let Ok(s) = SourceSpectrum::new(f, g, Convention::OneSidedHz, SourceKind::Force) {
             let hs = HalfSpace::new(&Params::paper());
             for q in [0.5, 1.0, 10.0, 1e3] {

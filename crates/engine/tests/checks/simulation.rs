@@ -1,10 +1,10 @@
-//! The random process simulated on a ring ([`groundvib_engine::simulation`]): the ring's
+//! The random process simulated on a ring ([`groundvib_engine::model::simulation`]): the ring's
 //! wavenumber sum equals the model's eq. 6 integral at the resolved frequencies; the averaged
 //! periodogram of 64 realisations lies within its χ² band around the model at ≥ 95 % of
 //! them; the scatter of the estimate shrinks as 1/√n; the record carries the periodogram's
 //! power (Parseval) and the same seed gives the same realisation.
 
-use groundvib_engine::simulation::{chi2_band, Simulation};
+use groundvib_engine::model::simulation::{chi2_band, Simulation};
 use groundvib_engine::tolerances::TEST_SIM_RING_REL;
 use groundvib_engine::{Convention, Params, Quantity, RawParams};
 

@@ -1,9 +1,9 @@
-//! Site investigation of a multi-station record ([`groundvib_engine::site`]) on synthetic
+//! Site investigation of a multi-station record ([`groundvib_engine::measured::site`]) on synthetic
 //! stations with a known delay (wave velocity) and a known eq. (12) attenuation.
 
-use groundvib_engine::analysis::{Record, WelchOptions};
-use groundvib_engine::site::{analyze, SiteOptions, StationRecord, PAPER_F_RE};
-use groundvib_engine::synthesis::synthesize;
+use groundvib_engine::assess::synthesis::synthesize;
+use groundvib_engine::measured::analysis::{Record, WelchOptions};
+use groundvib_engine::measured::site::{analyze, SiteOptions, StationRecord, PAPER_F_RE};
 use groundvib_engine::tolerances::{TEST_ATTENUATION_REL, TEST_VELOCITY_REL};
 use num_complex::Complex64;
 use realfft::RealFftPlanner;

@@ -1,8 +1,8 @@
-//! The site fit ([`groundvib_engine::fit`]): synthetic PSDs at several distances made with a
+//! The site fit ([`groundvib_engine::measured::fit`]): synthetic PSDs at several distances made with a
 //! known `v_R`, `D` (and `K`), fitted from a different start. The truth is the paper's site.
 
-use groundvib_engine::fit::{fit, FitOptions, Spreading, Station};
-use groundvib_engine::halfspace::HalfSpace;
+use groundvib_engine::measured::fit::{fit, FitOptions, Spreading, Station};
+use groundvib_engine::model::halfspace::HalfSpace;
 use groundvib_engine::tolerances::{TEST_FIT_NOISY_SIGMAS, TEST_FIT_REL};
 use groundvib_engine::{Convention, FrequencyGrid, Model, Params, Quantity};
 use rand::{Rng, SeedableRng};

@@ -1,12 +1,12 @@
-//! Time statistics from the PSD ([`groundvib_engine::stats`]): the spectral moments of known
+//! Time statistics from the PSD ([`groundvib_engine::assess::stats`]): the spectral moments of known
 //! spectra in closed form and of the model against an independent quadrature; Rice's rates,
 //! Vanmarcke's bandwidth and Davenport's maximum against their formulas worked by hand for a
 //! band-limited white spectrum; and all of them against counts on long seeded records
 //! synthesised from the spectrum, within the sampling error.
 
+use groundvib_engine::assess::stats::{Moments, TimeStats, EULER_GAMMA};
+use groundvib_engine::assess::synthesis::synthesize;
 use groundvib_engine::spectrum::{Convention, Curve, Quantity};
-use groundvib_engine::stats::{Moments, TimeStats, EULER_GAMMA};
-use groundvib_engine::synthesis::synthesize;
 use groundvib_engine::tolerances::{
     BAND_REL_TOL, TEST_DAVENPORT_MODEL_SIGMA, TEST_EXCEEDANCE_MODEL, TEST_MAXIMA_SD_REL,
     TEST_WELCH_SIGMAS,
@@ -273,9 +273,9 @@ fn synthesised_records_cross_and_peak_as_predicted() {
 #[test]
 fn a_mix_adds_its_streams_moments_and_mean_squares() {
     use groundvib_engine::assess::bands::curve_band_rms;
-    use groundvib_engine::criteria::Criterion;
-    use groundvib_engine::mix::{Mix, StreamSpec};
-    use groundvib_engine::report::Report;
+    use groundvib_engine::assess::criteria::Criterion;
+    use groundvib_engine::assess::report::Report;
+    use groundvib_engine::model::mix::{Mix, StreamSpec};
     use groundvib_engine::spectrum::FrequencyGrid;
     use groundvib_engine::tolerances::TEST_MIX_SUM_REL;
     use groundvib_engine::Method;

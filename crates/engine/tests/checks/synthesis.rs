@@ -1,9 +1,9 @@
-//! Synthesis of random records from a PSD ([`groundvib_engine::synthesis`]): the sample
+//! Synthesis of random records from a PSD ([`groundvib_engine::assess::synthesis`]): the sample
 //! variance against `∫ G df`, and the Welch estimate of a record synthesised from the paper's
 //! predicted ground PSD against the prediction, within the estimator's confidence band.
 
-use groundvib_engine::analysis::{welch, WelchOptions, Window};
-use groundvib_engine::synthesis::synthesize;
+use groundvib_engine::assess::synthesis::synthesize;
+use groundvib_engine::measured::analysis::{welch, WelchOptions, Window};
 use groundvib_engine::tolerances::TEST_WELCH_SIGMAS;
 use groundvib_engine::{Convention, FrequencyGrid, Method, Model, Params, Quantity};
 

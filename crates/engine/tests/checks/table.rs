@@ -1,11 +1,11 @@
-//! Measured-data files ([`groundvib_engine::table`]): every delimiter, quoting, CRLF, BOM,
+//! Measured-data files ([`groundvib_engine::measured::table`]): every delimiter, quoting, CRLF, BOM,
 //! comments and blank lines with exact line numbers in errors, every bad-file case, chunked
 //! reading equal to one-shot reading for every split point and for random chunk sizes, record
 //! and spectrum files, and seeded random bytes and mutations of a valid file (errors, never
 //! panics). The fixtures are `tests/data/records/`.
 
-use groundvib_engine::analysis::MIN_SAMPLES;
-use groundvib_engine::table::{
+use groundvib_engine::measured::analysis::MIN_SAMPLES;
+use groundvib_engine::measured::table::{
     parse_table, Delimiter, SpectrumTable, Table, TableReader, TimeSeries, MAX_LINE_BYTES,
 };
 use groundvib_engine::tolerances::TIME_STEP_REL_TOL;

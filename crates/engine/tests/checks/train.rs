@@ -1,9 +1,9 @@
-//! Train mass spectra ([`groundvib_engine::train`]): the periodic axle pattern against its
+//! Train mass spectra ([`groundvib_engine::model::train`]): the periodic axle pattern against its
 //! closed form, the one-axle train against eq. (9), the lines at the car-passing wavenumbers,
 //! and the normalisation by Parseval (`∫ S_mm dκ = Σ m_j²/(w0 H)` for non-overlapping patches).
 
+use groundvib_engine::model::train::{Train, TrainStream};
 use groundvib_engine::quad::{integrate, Map};
-use groundvib_engine::train::{Train, TrainStream};
 use groundvib_engine::{Convention, Params, Quantity};
 
 use crate::common::{paper_with, rel, TAU};

@@ -1,10 +1,10 @@
-//! Uncertainty ([`groundvib_engine::uncertainty`]): elasticities that are known exactly (the
+//! Uncertainty ([`groundvib_engine::assess::uncertainty`]): elasticities that are known exactly (the
 //! band RMS is ∝ √S_y0, ∝ 1/√u0, ∝ √(m̄1² + σ²), ∝ 1/ρ, ∝ K²) and the others against a
 //! central difference of the sampled curve; percentile bands that are the point curve for a
 //! fixed range, ordered, and for S_y0 (to which the PSD is proportional) its own sampled
 //! quantiles times the unit curve, within the Latin hypercube's stratum.
 
-use groundvib_engine::uncertainty::{
+use groundvib_engine::assess::uncertainty::{
     elasticities, latin_hypercube, percentile_band, Percentiles, Vary,
 };
 use groundvib_engine::{Convention, FrequencyGrid, Method, Model, Params, Quantity, RawParams};
@@ -100,7 +100,7 @@ fn percentile_bands_are_ordered_exact_for_fixed_ranges_and_scale_with_s_y0() {
         Vary::parse("damping=0.0007..0.003:log").unwrap(),
         Vary::parse("v=20..40").unwrap(),
     ];
-    let crit = groundvib_engine::criteria::Criterion::by_id("fta-cat1").unwrap();
+    let crit = groundvib_engine::assess::criteria::Criterion::by_id("fta-cat1").unwrap();
     let b = percentile_band(&p, None, &two, 40, 9, &grid, q, c, &[crit]).unwrap();
     assert!(b.psd.iter().all(|x| x.p10 <= x.p50 && x.p50 <= x.p90));
     assert!(b.rms.p10 < b.rms.p90 && b.margins[0].1.p10 <= b.margins[0].1.p90);

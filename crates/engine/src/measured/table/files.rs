@@ -20,7 +20,7 @@ pub struct Channel {
 /// station.
 ///
 /// ```
-/// use groundvib_engine::table::{parse_table, TimeSeries};
+/// use groundvib_engine::measured::table::{parse_table, TimeSeries};
 /// let mut file = String::from("t,near,far\n");
 /// for i in 0..32 {
 ///     file += &format!("{},{},{}\n", 0.5 + i as f64 / 200.0, i % 3, 0.1 * i as f64);
@@ -160,7 +160,7 @@ impl SpectrumTable {
     /// frequency, a frequency not above the previous row's, or a negative PSD value.
     ///
     /// ```
-    /// use groundvib_engine::table::{parse_table, SpectrumTable};
+    /// use groundvib_engine::measured::table::{parse_table, SpectrumTable};
     /// let s = SpectrumTable::from_table(&parse_table(b"f_Hz\tG\n1\t2e-9\n2\t3e-9\n")?)?;
     /// assert_eq!(s.frequency_hz, [1.0, 2.0]);
     /// assert_eq!(s.columns[0].0, "G");

@@ -15,7 +15,7 @@ use crate::measured::table::{parse_error, Table};
 /// that error.
 ///
 /// ```
-/// use groundvib_engine::table::TableReader;
+/// use groundvib_engine::measured::table::TableReader;
 /// let mut reader = TableReader::new();
 /// for chunk in [&b"time,a\n0,1"[..], b".5\n0.01,", b"2\n"] {
 ///     reader.push(chunk)?;
@@ -262,7 +262,7 @@ impl TableReader {
 /// [`TableReader::finish`].
 ///
 /// ```
-/// use groundvib_engine::table::{parse_table, Delimiter};
+/// use groundvib_engine::measured::table::{parse_table, Delimiter};
 /// let file = "# site A, 2024-05-02\n\"time (s)\";\"ch 1\"\n0;0,5\n";
 /// let err = parse_table(file.as_bytes()).unwrap_err();
 /// assert_eq!(
