@@ -19,7 +19,7 @@
 use num_complex::Complex64;
 
 use crate::error::Error;
-use crate::model::traffic::sinc;
+use crate::model::patch::sinc;
 use crate::tolerances::TRAIN_CELL_MAX_SAMPLES;
 
 const TAU: f64 = core::f64::consts::TAU;
@@ -112,7 +112,7 @@ impl Train {
     /// (`bogie_centres_m + axle_m > car_m`).
     ///
     /// ```
-    /// use groundvib_engine::train::Train;
+    /// use groundvib_engine::model::train::Train;
     /// // A 10-car train of 26.4 m cars, bogies 19 m apart, 2.5 m wheelbase, 16 t axles.
     /// let t = Train::uniform(10, 26.4, 19.0, 2.5, 16_000.0, 0.01).unwrap();
     /// assert_eq!(t.axles().len(), 40);
@@ -266,5 +266,3 @@ impl TrainStream {
         ((width / step).ceil() as usize).clamp(1, TRAIN_CELL_MAX_SAMPLES)
     }
 }
-
-pub use crate::model::railway::Railway;
