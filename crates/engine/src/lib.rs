@@ -46,16 +46,6 @@ pub mod quad;
 pub mod spectrum;
 pub mod tolerances;
 
-// The stages and tools at their old, flat paths (`groundvib_engine::road`, …): kept only until
-// crates/wasm-teach moves to the domain paths (`groundvib_engine::model::road`, …) that every
-// other call site uses; then they go (issue 24, part 5).
-#[doc(no_inline)]
-pub use assess::{bands, criteria, peaks, report, solve, stats, synthesis, uncertainty};
-#[doc(no_inline)]
-pub use measured::{analysis, fit, site, source, table};
-#[doc(no_inline)]
-pub use model::{ground, halfspace, mix, railway, road, simulation, traffic, train, vehicle};
-
 pub use error::Error;
 pub use model::ground::{Method, Model};
 pub use params::{Params, RawParams, Warning};

@@ -4,8 +4,8 @@
 //! WAV file written by the page (web/wav.js) byte for byte as the engine writes it.
 #![cfg(target_arch = "wasm32")]
 
-use groundvib_engine::analysis::Record;
-use groundvib_engine::synthesis::to_wav;
+use groundvib_engine::assess::synthesis::to_wav;
+use groundvib_engine::measured::analysis::Record;
 use groundvib_wasm_teach::Teach;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::{JsCast, JsValue};
