@@ -25,12 +25,12 @@
 //    the page fetched before it (resource timing), with its raw and gzip -9 size on disk.
 // Writes target/e2e/bench-page.json and prints a table.
 import { chromium } from "playwright-core";
-import { createWriteStream } from "node:fs";
-import { mkdir, mkdtemp, readFile, rm, stat, writeFile } from "node:fs/promises";
+import { mkdir, mkdtemp, readFile, rm, writeFile } from "node:fs/promises";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { gzipSync } from "node:zlib";
 import { serve } from "../tests/e2e/server.mjs";
+import { writeRecords } from "../tests/e2e/records.mjs";
 
 const ROOT = new URL("../", import.meta.url).pathname;
 const args = process.argv.slice(2);
@@ -164,25 +164,6 @@ async function openPanels(page) {
   await quiet(page);
 }
 
-/** The records file of the measured-data figures: 400 000 rows of three stations at 500 Hz. */
-async function writeRecords(path, rows = 400_000) {
-  const out = createWriteStream(path);
-  const write = (s) => new Promise((ok) => (out.write(s) ? ok() : out.once("drain", ok)));
-  await write("time_s,a10m,a30m,a70m\n");
-  let seed = 12345;
-  const rnd = () => (seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648 - 0.5;
-  for (let i = 0; i < rows; ) {
-    let block = "";
-    for (let k = 0; k < 5000 && i < rows; k++, i++) {
-      const t = i / 500;
-      const s = Math.sin(2 * Math.PI * 8 * t) * 1e-3;
-      block += `${t.toFixed(3)},${(s + 2e-4 * rnd()).toExponential(3)},${(0.5 * s + 2e-4 * rnd()).toExponential(3)},${(0.2 * s + 2e-4 * rnd()).toExponential(3)}\n`;
-    }
-    await write(block);
-  }
-  await new Promise((ok) => out.end(ok));
-  return (await stat(path)).size;
-}
 
 async function readAndAnalyse(page, path) {
   const t = await page.evaluate(() => performance.now());

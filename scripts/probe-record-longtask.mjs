@@ -11,11 +11,11 @@
 // scripts: [{ms, invoker, source}]}], longest}, times relative to the choice of the file;
 // a frame's `render` is its rendering (animation-frame callbacks, style, layout, paint) and
 // `style` the part from its style and layout on, ms.
-import { mkdtemp, rm, stat } from "node:fs/promises";
-import { createWriteStream } from "node:fs";
+import { mkdtemp, rm } from "node:fs/promises";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { openPage, settle, ROOT } from "../tests/e2e/helpers.mjs";
+import { writeRecords } from "../tests/e2e/records.mjs";
 
 const root = process.argv[2] || `${ROOT}dist`;
 const runs = Number(process.argv[3] || 1);
@@ -46,25 +46,6 @@ function traceWorkerMessages() {
   });
 }
 
-/** The records file of scripts/bench-page.mjs: 400 000 rows of three stations at 500 Hz. */
-async function writeRecords(path, rows = 400_000) {
-  const out = createWriteStream(path);
-  const write = (s) => new Promise((ok) => (out.write(s) ? ok() : out.once("drain", ok)));
-  await write("time_s,a10m,a30m,a70m\n");
-  let seed = 12345;
-  const rnd = () => (seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648 - 0.5;
-  for (let i = 0; i < rows; ) {
-    let block = "";
-    for (let k = 0; k < 5000 && i < rows; k++, i++) {
-      const t = i / 500;
-      const s = Math.sin(2 * Math.PI * 8 * t) * 1e-3;
-      block += `${t.toFixed(3)},${(s + 2e-4 * rnd()).toExponential(3)},${(0.5 * s + 2e-4 * rnd()).toExponential(3)},${(0.2 * s + 2e-4 * rnd()).toExponential(3)}\n`;
-    }
-    await write(block);
-  }
-  await new Promise((ok) => out.end(ok));
-  return (await stat(path)).size;
-}
 
 const tmp = await mkdtemp(join(tmpdir(), "groundvib-probe-"));
 const path = join(tmp, "records-400k.csv");

@@ -28,6 +28,7 @@
 import { loadWasm } from "./wasm.js";
 import { SLIDERS, sliderRow } from "./slider.js";
 import { pixelRatio } from "./limits.js";
+import { plainCurve } from "./scene.js";
 
 export { SLIDERS };
 
@@ -103,8 +104,6 @@ export async function mount(element, options = {}) {
   const listeners = new Set();
   if (typeof options.onChange === "function") listeners.add(options.onChange);
   let layout = null; // the last drawing's (wasm render: stateless over its scene)
-  /** The layout's curve with plain arrays (the layout carries typed ones). */
-  const plainCurve = (l) => ({ ...l.curve, frequency_hz: Array.from(l.curve.frequency_hz), psd: Array.from(l.curve.psd), evaluations: Array.from(l.curve.evaluations) });
   let box = null;
   let frame = 0;
   let changed = false;
@@ -129,7 +128,7 @@ export async function mount(element, options = {}) {
     summary = layout.summary;
     if (changed) {
       changed = false;
-      const event = { params: { ...params }, railway: railway && { ...railway }, curve: plainCurve(layout) };
+      const event = { params: { ...params }, railway: railway && { ...railway }, curve: plainCurve(layout.curve) };
       for (const fn of listeners) fn(event);
     }
   }
@@ -172,7 +171,7 @@ export async function mount(element, options = {}) {
     getRailway: () => (railway ? { ...railway } : null),
     setRailway,
     getSummary: () => summary,
-    getCurve: () => (layout ? plainCurve(layout) : null),
+    getCurve: () => (layout ? plainCurve(layout.curve) : null),
     on(name, fn) {
       if (name !== "change") throw new Error(`on: unknown event \`${name}\` (only "change")`);
       listeners.add(fn);

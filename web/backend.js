@@ -24,12 +24,12 @@
 // read its layout, and nothing lays the plot out again.
 import { poolSize } from "./pool.js";
 import { bindingStreams } from "./mix-link.js";
-import { planOf, sceneOf } from "./scene.js";
+import { planOf, plainCurve, sceneOf } from "./scene.js";
 
 /** A computed curve without its `part` and `id` (as the cache keeps it). */
 const curveOf = ({ psd, evaluations, converged }) => ({ psd, evaluations, converged });
-/** A copy of a cached curve (sent to the plot worker, which transfers it back). */
-const copyOf = ({ psd, evaluations, converged }) => ({ psd: psd.slice(), evaluations: evaluations.slice(), converged });
+/** A copy of a result, its `part` and `id` kept (sent to the plot worker, which transfers it back). */
+const copyOf = ({ part, id, psd, evaluations, converged }) => ({ part, id, psd: psd.slice(), evaluations: evaluations.slice(), converged });
 
 /**
  * The backend of the main plot. `wasm`: the core bindings (plan, draw, compute_curve);
@@ -110,7 +110,7 @@ export function explorerBackend({ wasm, canvas, pool = null, plotter = null, siz
         // The pool's blocks go to the plot worker, which paints them: the page's thread is
         // not on the way from the input to the pixels.
         try {
-          const sent = cached.map((c) => ({ part: c.part, id: c.id, ...copyOf(c) }));
+          const sent = cached.map(copyOf);
           const drawn = todo.length
             ? await workers.run(todo, cost, { scene, size: size(), cached: sent })
             : await plotter.show({ scene, results: sent, size: size() });
@@ -135,8 +135,7 @@ export function explorerBackend({ wasm, canvas, pool = null, plotter = null, siz
         layout = wasm.draw(canvas, scene, result.results);
         if (plotter) {
           // the plot worker draws it too (its canvas covers this one once it has)
-          const results = result.results.map((r) => ({ part: r.part, id: r.id, ...copyOf(r) }));
-          plotter.show({ scene, results, size: size() }).then(takeOver, () => {});
+          plotter.show({ scene, results: result.results.map(copyOf), size: size() }).then(takeOver, () => {});
         }
       }
       remember(result.plan, result.results);
@@ -209,12 +208,12 @@ export function plotView(wasm, backend) {
     if (plain.of !== l) plain = { of: l, curve: null, overlay: null };
     return plain;
   };
-  const curveOf = (l) => {
+  const plainCurveOf = (l) => {
     const p = plainOf(l);
-    if (!p.curve) p.curve = { ...l.curve, frequency_hz: Array.from(l.curve.frequency_hz), psd: Array.from(l.curve.psd), evaluations: Array.from(l.curve.evaluations) };
+    if (!p.curve) p.curve = plainCurve(l.curve);
     return p.curve;
   };
-  const overlayOf = (l) => {
+  const plainOverlayOf = (l) => {
     const p = plainOf(l);
     if (!p.overlay) p.overlay = l.overlay.map((o) => ({ ...o, frequency_hz: Array.from(o.frequency_hz), psd: Array.from(o.psd) }));
     return p.overlay;
@@ -223,13 +222,13 @@ export function plotView(wasm, backend) {
     /** The last drawing's layout ({summary, frame, curve, overlay, band, params, pins}) or null. */
     layout,
     /** The main curve as drawn ({frequency_hz, psd, unit, ...}) or null. */
-    curve: () => read(curveOf, null),
+    curve: () => read(plainCurveOf, null),
     /** The curve under device pixel column `x`: {frequency_hz, psd, db, shown, x, y} or null. */
     probe: (x) => read((l) => wasm.probe({ frame: l.frame, curve: l.curve }, x), null),
     /** The band under device pixel column `x`: {frequency_hz, y_p10, y_p50, y_p90, stale} or null. */
     band_at: (x) => read((l) => wasm.band_at({ frame: l.frame, curve: l.curve, band: l.band }, x), null),
     /** The extra lines as drawn: [{label, color, style, role, distance_m, frequency_hz, psd}]. */
-    overlay_curves: () => read(overlayOf, []),
+    overlay_curves: () => read(plainOverlayOf, []),
     /** The plot's legend ([] with the curve alone). */
     legend: () => read((l) => l.summary.legend, []),
     /** The drawn parameters (complete) or null. */

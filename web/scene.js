@@ -59,3 +59,8 @@ export function planOf(scene) {
   const stations = scene.stations.map((s) => ({ ...s, frequency_hz: [], psd: [] }));
   return { ...scene, record: null, band: null, stations };
 }
+
+/** A layout's curve (typed arrays, as the binding's draw() gives it) with plain arrays. */
+export function plainCurve(c) {
+  return { ...c, frequency_hz: Array.from(c.frequency_hz), psd: Array.from(c.psd), evaluations: Array.from(c.evaluations) };
+}

@@ -12,6 +12,7 @@ import { createWriteStream } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { ROOT, commit, figurePath, openPage, canvasHash, distinctColours, screenshot, settle, curvePoints, dragSlider, medianOf, stepSlider } from "./helpers.mjs";
+import { writeRecords } from "./records.mjs";
 
 const RECORDS = `${ROOT}tests/data/records/site_synthetic.csv`;
 const SPECTRA = `${ROOT}tests/data/records/site_spectra.csv`;
@@ -303,24 +304,6 @@ test("a large file loads in chunks with the progress advancing and the page resp
   await upload(SPECTRA); // leave memory to the small file again
 });
 
-/** The record file of scripts/bench-page.mjs: `rows` rows of three stations at 500 Hz (400 000: 14.5 MB). */
-async function writeRecords(path, rows) {
-  const out = createWriteStream(path);
-  const write = (s) => new Promise((ok) => (out.write(s) ? ok() : out.once("drain", ok)));
-  await write("time_s,a10m,a30m,a70m\n");
-  let seed = 12345;
-  const rnd = () => (seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648 - 0.5;
-  for (let i = 0; i < rows; ) {
-    let block = "";
-    for (let k = 0; k < 5000 && i < rows; k++, i++) {
-      const t = i / 500;
-      const s = Math.sin(2 * Math.PI * 8 * t) * 1e-3;
-      block += `${t.toFixed(3)},${(s + 2e-4 * rnd()).toExponential(3)},${(0.5 * s + 2e-4 * rnd()).toExponential(3)},${(0.2 * s + 2e-4 * rnd()).toExponential(3)}\n`;
-    }
-    await write(block);
-  }
-  await new Promise((ok) => out.end(ok));
-}
 
 // Issue 24: from choosing a 14.5 MB, 400 000-row record file to its drawn analysis, no task
 // of the page's own code over 50 ms on the page's thread. A fresh page (the first number

@@ -233,15 +233,6 @@ pub fn road_classes() -> JsValue {
     convert::to_js(&list)
 }
 
-/// A list of pins as JS: plain objects, and `null` (not `undefined`) for what is absent (a
-/// road pin's railway).
-fn to_js_nulls<T: Serialize + ?Sized>(v: &T) -> JsValue {
-    let ser = serde_wasm_bindgen::Serializer::new()
-        .serialize_maps_as_objects(true)
-        .serialize_missing_as_null(true);
-    v.serialize(&ser).unwrap_or(JsValue::NULL)
-}
-
 /// What a drawing paints on: a page's `<canvas>` or an `OffscreenCanvas` (in the page's plot
 /// worker, `web/plot-worker.js`, the canvas above the main plot handed over by
 /// `transferControlToOffscreen`).
@@ -432,7 +423,9 @@ pub fn band_at(layout: JsValue, x: f64) -> JsValue {
 /// A JS `Error` naming the bad key of a pin, or key `pins` for too many.
 #[wasm_bindgen]
 pub fn validate_pins(pins: JsValue) -> Result<JsValue, JsValue> {
-    Ok(to_js_nulls(&scene::pins_out(&pins::pins_from_js(&pins)?)))
+    Ok(scene::to_js_nulls(&scene::pins_out(&pins::pins_from_js(
+        &pins,
+    )?)))
 }
 
 /// Validate the extra receivers' distances (m, at most [`MAX_RECEIVERS`]), as a scene's

@@ -469,10 +469,7 @@ impl Layout {
     /// typed arrays, which cost one copy each to make and to post between threads (a plain
     /// array of numbers costs a call per number here).
     pub(crate) fn to_js(&self) -> JsValue {
-        let ser = serde_wasm_bindgen::Serializer::new()
-            .serialize_maps_as_objects(true)
-            .serialize_missing_as_null(true);
-        let out = self.serialize(&ser).unwrap_or(JsValue::NULL);
+        let out = to_js_nulls(self);
         let c = &self.curve;
         let meta = CurveOut {
             unit: &c.unit,
@@ -481,7 +478,7 @@ impl Layout {
             converged: c.converged,
             cell_averaged: c.cell_averaged,
         };
-        let curve = meta.serialize(&ser).unwrap_or(JsValue::NULL);
+        let curve = to_js_nulls(&meta);
         let evals: Vec<u32> = c
             .evaluations
             .iter()
@@ -503,6 +500,15 @@ impl Layout {
         }
         out
     }
+}
+
+/// A value as JS: plain objects, and `null` (not `undefined`) for what is absent (a road pin's
+/// railway, no band).
+pub(crate) fn to_js_nulls<T: Serialize + ?Sized>(v: &T) -> JsValue {
+    let ser = serde_wasm_bindgen::Serializer::new()
+        .serialize_maps_as_objects(true)
+        .serialize_missing_as_null(true);
+    v.serialize(&ser).unwrap_or(JsValue::NULL)
 }
 
 /// A `Float64Array` copy of `v`.
