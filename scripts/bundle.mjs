@@ -1,7 +1,7 @@
 #!/usr/bin/env node
 // Bundle the explorer's page and worker scripts in a built site (issue 13: a lighter first
 // load). Trunk copies web/'s folders whole (copy-dir: core/, link/, controls/, plot/, panels/,
-// share/, api/, rpc/), about fifty modules that the page would fetch level by level before its
+// share/, api/, rpc/, player/), about fifty modules that the page would fetch level by level before its
 // first plot; esbuild joins each entry below with what it imports (code shared by several
 // entries goes to common chunks at the site's root, and the panels' modules, imported on
 // demand, to their own), and the entries replace Trunk's copies under the same paths, so the
@@ -31,6 +31,7 @@ export const ENTRIES = [
   "panels/measured/worker.js",
   "panels/decide/worker.js",
   "panels/uncertain/worker.js",
+  "player/worker.js",
 ];
 
 const URL_OF = /new URL\(\s*(["'])([\w.-][\w./-]*)\1\s*,\s*import\.meta\.url\s*\)/g;

@@ -29,6 +29,7 @@ import { setupTraffic } from "./controls/traffic.js";
 import { mixRefusal, setupMix } from "./controls/mix.js";
 import { mixProblem } from "./link/mix.js";
 import { setupDemo } from "./link/demo-page.js";
+import { lessonEntry } from "./player/entry.js";
 
 /** Source of the changes read from a link. */
 const LINK = "link";
@@ -105,7 +106,10 @@ function start(wasm) {
   setupReadouts({ model, canvas, curve: () => explorer.curve(), redraw });
   // A link pasted into this tab (only its fragment differs): read as on load, the same note.
   const demo = setupDemo({ model, railway, demo: restored.demo, onChange: () => link.write() });
-  const link = setupLink({ model, keys, defaults: DEFAULTS, railDefaults: RAIL_DEFAULTS, limits, demo: demo.state, onPasted: applyLink });
+  // the lessons (web/player/): their place and reveal=0 are the demonstration's too
+  const lessonCtx = { model, applyLink, writeLink: () => link.write(), idle: () => window.groundvibPage.idle(), plotImage: () => plotImage() };
+  const lessons = lessonEntry(lessonCtx);
+  const link = setupLink({ model, keys, defaults: DEFAULTS, railDefaults: RAIL_DEFAULTS, limits, demo: () => ({ ...demo.state(), ...lessons.place() }), onPasted: applyLink });
   demo.apply(restored.demo, model.get().params);
   const share = setupShare({
     wasm,
@@ -129,9 +133,16 @@ function start(wasm) {
     for (const el of document.querySelectorAll(".plot > *:not(.canvas-wrap), .controls > *:not(#sliders)")) el.hidden = true;
   }
 
-  /** Apply a fragment pasted into this tab (a function declaration: setupLink gets it above). */
+  /** Apply a fragment pasted into this tab or a lesson's step (a function declaration: setupLink gets it above). */
   function applyLink(hash) {
-    applyFragment({ model, readLink, restorePins, share, demo, DEFAULTS, RAIL_DEFAULTS, limits }, hash);
+    const read = applyFragment({ model, readLink, restorePins, share, demo, DEFAULTS, RAIL_DEFAULTS, limits }, hash);
+    lessons.fromLink(read.demo);
+    return read;
+  }
+  // the plot as shown, painted again on a new canvas (the page's is not, once the plot worker paints it)
+  function plotImage() {
+    const dpr = plot.size(); // sizes the canvas first
+    return plotCanvas(explorer, canvas.width, canvas.height, dpr).toDataURL("image/png");
   }
   redraw.request();
 
@@ -169,12 +180,7 @@ function start(wasm) {
         specs,
         limits,
         defaults: DEFAULTS,
-        // the plot as shown, painted again on a new canvas (the page's is not, once the
-        // plot worker paints it)
-        plotImage: () => {
-          const dpr = plot.size(); // sizes the canvas first
-          return plotCanvas(explorer, canvas.width, canvas.height, dpr).toDataURL("image/png");
-        },
+        plotImage,
         traffic,
         href: () => (link.write(), location.href),
         onDemo: () => link.write(), // a setting the link holds changed
@@ -183,6 +189,8 @@ function start(wasm) {
       return live.panels;
     });
   panelsReady.catch((e) => console.warn(`groundvib: the panels did not start (${messageOf(e)})`));
+  lessonCtx.panels = panelsReady;
+  firstPlot.then(() => lessons.fromLink(restored.demo));
   // A handle for the end-to-end tests and the bench (scripts/bench-page.mjs).
   window.groundvibPage = pageHandle({ wasm, model, limits, redraw, plotter, backend, canvas, link, live, panelsReady });
 }
@@ -313,6 +321,17 @@ function applyFragment({ model, readLink, restorePins, share, demo, DEFAULTS, RA
   demo.apply(shown, model.get().params);
   share.showUrlNote(read.bad);
   share.say(read.bad.length ? "Link applied, except the entries named above." : "Link applied.");
+  return read;
+}
+
+/** One call of a lesson player's worker of its own (web/player/worker.js), stopped after it. */
+async function lessonWorkerCall(method, args) {
+  const w = startWorker(new URL("./player/worker.js", import.meta.url));
+  try {
+    return await w.call(method, args);
+  } finally {
+    w.terminate();
+  }
 }
 
 /** The page's handle for the end-to-end tests and the bench (scripts/bench-page.mjs): window.groundvibPage. */
@@ -362,8 +381,15 @@ function pageHandle({ wasm, model, limits, redraw, plotter, backend, canvas, lin
     timeStats: async (duration) => (await panelsReady).decide.timeStats(duration),
     /** Promise of the engine's summary report of the state as drawn (criteria ids, duration s). */
     report: async (ids, duration) => (await panelsReady).decide.report(ids, duration),
-    /** The engine's reader of a link (the CLI's and the lessons'): its demonstration, or throws naming the entry. */
-    readLink: (hash) => wasm.read_link(hash),
+    /**
+     * Promise of the engine's reading of a link (the CLI's and the lessons', in the lesson
+     * player's worker): its demonstration, or rejects naming the entry.
+     */
+    readLink: (hash) => lessonWorkerCall("link", { fragment: hash }),
+    /** Promise of the model's answer {value, unit} to a lesson's number question for a step's state (the player's path). */
+    lessonAnswer: (state, question) => lessonWorkerCall("answer", { state, question }),
+    /** The page model (the tests read its state and set it as the controls would). */
+    model,
     /** The caption of a PNG export of the drawing: {title, conditions}. */
     exportCaption: () => plotCaption(model),
   };

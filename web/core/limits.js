@@ -4,7 +4,9 @@
 
 /** The browser's device pixel ratio brought into the binding's range (`limits.dpr`). */
 export function pixelRatio(limits) {
-  const ratio = window.devicePixelRatio || 1;
+  // presenting (web/player/: body.present), lines and text are drawn twice as thick for a projector
+  const present = typeof document !== "undefined" && document.body && document.body.classList.contains("present") ? 2 : 1;
+  const ratio = (window.devicePixelRatio || 1) * present;
   return Math.min(limits.dpr.max, Math.max(limits.dpr.min, ratio));
 }
 

@@ -1,6 +1,6 @@
 // The entries of a whole demonstration in the link (issue 27; docs/guide-page.md, "The state in
 // the link"): open=ID,…  receivers=M,…  duration=T  rseed=S  rdur=T  presets=NAME,…  and, read
-// and ignored by the page for now, reveal=0|1, lesson=ID, step=N, lesson-url=URL. The rules and
+// for the lesson player (web/player/), reveal=0|1, lesson=ID, step=N, lesson-url=URL. The rules and
 // limits are those of the engine's reader (crates/engine/src/link.rs), which reads what the page
 // writes.
 import { parseNumber } from "./numbers.js";
@@ -25,7 +25,16 @@ export function presetKind(name, presetKinds) {
   return kind === "rail_vehicle" ? "vehicle" : kind;
 }
 
-/** The fragment's entries of `demo` ({open, receivers, duration, rseed, rdur, presets}) that differ from the defaults. */
+/** A lesson's id as the engine allows it (link::is_lesson_id): 1 to 64 of a-z, 0-9 and -. */
+export const LESSON_ID = /^[a-z0-9-]{1,64}$/;
+/** The longest lesson-url= (link::MAX_LESSON_NAME) and the largest step= (link::MAX_STEP). */
+const LESSON_URL_MAX = 512;
+const STEP_MAX = 1000;
+
+/**
+ * The fragment's entries of `demo` ({open, receivers, duration, rseed, rdur, presets, reveal,
+ * lesson, lessonUrl, step}) that differ from the defaults.
+ */
 export function demoParts(demo) {
   if (!demo) return [];
   const parts = [];
@@ -36,6 +45,10 @@ export function demoParts(demo) {
     if (demo[name] !== undefined && demo[name] !== null && demo[name] !== DEMO_DEFAULTS[name]) parts.push(`${name}=${String(demo[name])}`);
   }
   if (demo.presets && demo.presets.length) parts.push(`presets=${demo.presets.join(",")}`);
+  if (demo.reveal === false) parts.push("reveal=0");
+  if (demo.lesson) parts.push(`lesson=${demo.lesson}`);
+  else if (demo.lessonUrl) parts.push(`lesson-url=${encodeURIComponent(demo.lessonUrl)}`);
+  if ((demo.lesson || demo.lessonUrl) && demo.step) parts.push(`step=${demo.step}`);
   return parts;
 }
 
@@ -86,6 +99,21 @@ export function readDemo(out, name, value, label, limits, validate, describe) {
     else demo.presets = names;
   } else if (name === "reveal") {
     if (value !== "0" && value !== "1") out.bad.push(`${label}: reveal is 0 or 1`);
+    else demo.reveal = value === "1";
+  } else readPlace(out, demo, name, value, label);
+}
+
+/** lesson=, lesson-url= and step=: the lesson player's place (web/player/), as the engine reads them. */
+function readPlace(out, demo, name, value, label) {
+  if (name === "lesson") {
+    if (LESSON_ID.test(value)) demo.lesson = value;
+    else out.bad.push(`${label}: a lesson id is 1 to 64 of a-z, 0-9 and -`);
+  } else if (name === "lesson-url") {
+    if (value.length > 0 && [...value].length <= LESSON_URL_MAX && !/[\u0000-\u001f\u007f-\u009f]/.test(value)) demo.lessonUrl = value;
+    else out.bad.push(`${label}: a lesson's URL is 1 to ${LESSON_URL_MAX} characters without control characters`);
+  } else if (name === "step") {
+    const x = parseNumber(value);
+    if (Number.isInteger(x) && x >= 1 && x <= STEP_MAX) demo.step = x;
+    else out.bad.push(`${label}: the step is a whole number from 1 to ${STEP_MAX}`);
   }
-  // lesson, step, lesson-url: the lesson player's place, read and left to the player
 }

@@ -26,6 +26,7 @@
 #![forbid(unsafe_code)]
 
 mod decide;
+mod lesson;
 mod uncertain;
 
 use groundvib_engine::model::mix::Mix;
@@ -34,6 +35,7 @@ use groundvib_wasm_shared::mix::mix_from_js;
 use wasm_bindgen::prelude::*;
 
 pub use decide::solve_criterion;
+pub use lesson::{judge_answer, lesson_answer, parse_lesson, read_link};
 pub use uncertain::{
     draw_simulation, periodogram_chi2_band, sensitivities, simulate_batch, uncertainty_band,
 };

@@ -480,3 +480,110 @@ fn with_a_mix_the_statistics_and_the_summary_are_of_the_total() {
         .unwrap_err();
     assert_eq!(error_key(&e).as_deref(), Some("streams[0].flow_per_hour"));
 }
+
+/// The lesson player's binding: a shipped lesson reads, a broken one is named by step and
+/// field, and a number question's answer is the engine's, bit for bit, as `groundvib lesson
+/// answers` computes it.
+#[wasm_bindgen_test]
+fn lessons_read_and_answers_are_the_engines() {
+    use groundvib_engine::{assess::quantity, lesson, link};
+    use groundvib_wasm_assess::{judge_answer, lesson_answer, parse_lesson, read_link};
+    let text = include_str!("../../../web/lessons/psd-basics.json");
+    let l = parse_lesson(text).unwrap();
+    assert_eq!(get(&l, "id").as_string().as_deref(), Some("psd-basics"));
+    let steps = js_sys::Array::from(&get(&l, "steps"));
+    assert_eq!(
+        steps.length() as usize,
+        lesson::parse(text).unwrap().steps.len()
+    );
+    let bad = text.replacen("\"highlight\": \"rms\"", "\"highlight\": \"nose\"", 1);
+    let e = parse_lesson(&bad).unwrap_err();
+    assert_eq!(error_key(&e).as_deref(), Some("lesson"));
+    assert!(message(&e).contains("step 2: highlight"), "{}", message(&e));
+    // The answer of every number question of the lesson is the engine's key.
+    let parsed = lesson::parse(text).unwrap();
+    let key = lesson::answers(&parsed).unwrap();
+    for k in &key {
+        let s = &parsed.steps[k.step - 1];
+        let q = js_sys::Reflect::get(&steps.get((k.step - 1) as u32), &"question".into()).unwrap();
+        let a = lesson_answer(&s.state, q).unwrap();
+        assert_eq!(get(&a, "value").as_f64(), Some(k.value), "step {}", k.step);
+        assert_eq!(get(&a, "unit").as_string(), Some(k.unit.clone()));
+    }
+    // {quantity, args} alone, against the engine called directly.
+    let q =
+        js_sys::JSON::parse(r#"{"quantity": "band_rms", "args": {"band_hz": [1, 3]}}"#).unwrap();
+    let a = lesson_answer("#quantity=velocity", q).unwrap();
+    let want = quantity::answer(
+        &link::parse("quantity=velocity").unwrap(),
+        quantity::Kind::BandRms,
+        &quantity::Args {
+            band_hz: Some([1.0, 3.0]),
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(get(&a, "value").as_f64(), Some(want.value));
+    for (fragment, question, key) in [
+        ("v=fast", r#"{"quantity": "rms"}"#, "link.v"),
+        ("", r#"{"quantity": "rmss"}"#, "quantity"),
+        ("", r#"{"quantity": "psd_at"}"#, "args.f_hz"),
+        ("", r#"{"quantity": "rms", "colour": 1}"#, "question"),
+    ] {
+        let e = lesson_answer(fragment, js_sys::JSON::parse(question).unwrap()).unwrap_err();
+        assert_eq!(
+            error_key(&e).as_deref(),
+            Some(key),
+            "{fragment} {question}: {}",
+            message(&e)
+        );
+    }
+    // Against the native CLI's `groundvib lesson answers` (the page and the CLI agree to
+    // 1e-9 relative), for web/lessons/time-statistics.json and uncertainty-decision.json.
+    let native = [
+        (
+            "quantity=velocity",
+            r#"{"quantity": "zero_upcrossing_rate_hz"}"#,
+            10.444888249587624,
+        ),
+        (
+            "quantity=velocity",
+            r#"{"quantity": "irregularity_factor"}"#,
+            0.6846885487662556,
+        ),
+        (
+            "quantity=velocity&duration=600",
+            r#"{"quantity": "expected_max"}"#,
+            1.2109585670257907e-5,
+        ),
+        (
+            "quantity=velocity&s_y0=1.288e-4&u0=25&criteria=vc-b",
+            r#"{"quantity": "margin_db"}"#,
+            3.8112138796814117,
+        ),
+        (
+            "quantity=velocity&s_y0=1.288e-4&u0=25&criteria=vc-b",
+            r#"{"quantity": "solve_a"}"#,
+            36.6098734903245,
+        ),
+    ];
+    for (fragment, question, want) in native {
+        let a = lesson_answer(fragment, js_sys::JSON::parse(question).unwrap()).unwrap();
+        let got = get(&a, "value").as_f64().unwrap();
+        assert!(
+            (got / want - 1.0).abs() < 1e-9,
+            "{fragment} {question}: {got} against {want}"
+        );
+    }
+    assert!(judge_answer("1,52", 1.5, 0.05));
+    assert!(!judge_answer("3", 1.5, 0.05));
+    assert!(!judge_answer("", 1.5, 0.05));
+    let v = read_link("open=chain,timestats&duration=600&rseed=3&reveal=0").unwrap();
+    assert_eq!(js_sys::Array::from(&get(&v, "open")).length(), 2);
+    assert_eq!(get(&v, "duration_s").as_f64(), Some(600.0));
+    assert_eq!(get(&v, "reveal").as_bool(), Some(false));
+    assert_eq!(
+        error_key(&read_link("open=kitchen").unwrap_err()).as_deref(),
+        Some("link.open")
+    );
+}

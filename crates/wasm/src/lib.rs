@@ -30,7 +30,6 @@
 
 mod band;
 mod compute;
-mod lesson;
 mod limits;
 mod mix;
 mod pins;
@@ -56,13 +55,17 @@ use scene::Scene;
 pub use compute::compute_curve;
 pub use groundvib_wasm_shared::convert::to_js_error as js_error;
 pub use groundvib_wasm_shared::convert::{params_from_js, Failure};
-pub use lesson::{judge_answer, lesson_answer, parse_lesson, read_link};
 pub use limits::{
     limits, traffic_limits, DPR_MAX, DPR_MIN, MAX_RECORD_SAMPLES, PICK_DEFAULT_HZ, PICK_MAX_HZ,
 };
 pub use mix::validate_mix;
 pub use pins::MAX_PINS;
 pub use receivers::MAX_RECEIVERS;
+
+// The engine's link reader (the CLI's and the lesson player's, in groundvib-wasm-assess)
+// bounds the pins and receivers as this module does.
+const _: () = assert!(groundvib_engine::link::MAX_PINS == MAX_PINS);
+const _: () = assert!(groundvib_engine::link::MAX_RECEIVERS == MAX_RECEIVERS);
 
 /// Install the panic hook (a panic would still be a bug: no input is meant to reach one).
 #[wasm_bindgen(start)]

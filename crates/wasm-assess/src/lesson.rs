@@ -1,4 +1,5 @@
-//! Guided lessons for the page's lesson player, kept thin: the engine reads and checks a
+//! Guided lessons for the page's lesson player (run in the decision panels' worker, so that
+//! the core module stays small and the answers are computed off the page's thread), kept thin: the engine reads and checks a
 //! lesson file (`groundvib_engine::lesson`) and computes a number question's answer for a
 //! step's state (`groundvib_engine::assess::quantity`), by the same path as `groundvib
 //! lesson answers`, so that the page and the CLI agree exactly.
@@ -10,9 +11,8 @@ use groundvib_wasm_shared::convert::{option_error, to_js, to_js_error};
 use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
 
-// The link reader's bounds are the core module's.
-const _: () = assert!(link::MAX_PINS == crate::pins::MAX_PINS);
-const _: () = assert!(link::MAX_RECEIVERS == crate::receivers::MAX_RECEIVERS);
+// The link reader's bounds are the page's (the core module checks its pins and receivers
+// against the same engine constants).
 const _: () = assert!(link::PICK_MAX_HZ == groundvib_wasm_shared::limits::PICK_MAX_HZ);
 const _: () = assert!(link::PICK_DEFAULT_HZ == groundvib_wasm_shared::limits::PICK_DEFAULT_HZ);
 
