@@ -46,16 +46,7 @@ function start(wasm) {
   const RAIL_DEFAULTS = PRESETS.railway_defaults;
   const limits = pageLimits(wasm, PRESETS);
   const words = createWords({ specs, sliders: SLIDERS, railFields: PRESETS.railway_fields });
-  /** The binding's verdict on a whole state: null when it can be drawn, else a sentence. */
-  const checkState = (s) => {
-    try {
-      wasm.validate(s.params);
-      if (s.mode === "rail") wasm.validate_railway(s.params, s.railway);
-      return null;
-    } catch (e) {
-      return words.plain(e);
-    }
-  };
+  const checkState = stateChecker(wasm, words);
   const { model, readLink, restored, restorePins } = createPageModel(wasm, { keys, DEFAULTS, RAIL_DEFAULTS, limits, words });
 
   const canvas = document.getElementById("psd-plot");
@@ -139,11 +130,7 @@ function start(wasm) {
     lessons.fromLink(read.demo);
     return read;
   }
-  // the plot as shown, painted again on a new canvas (the page's is not, once the plot worker paints it)
-  function plotImage() {
-    const dpr = plot.size(); // sizes the canvas first
-    return plotCanvas(explorer, canvas.width, canvas.height, dpr).toDataURL("image/png");
-  }
+  const plotImage = () => plotPicture(plot, explorer, canvas);
   redraw.request();
 
   // The compute workers start once the first curve is drawn (computed on this thread: the
@@ -291,6 +278,25 @@ function createPageModel(wasm, { keys, DEFAULTS, RAIL_DEFAULTS, limits, words })
   }
   restorePins(restored);
   return { model, readLink, restored, restorePins };
+}
+
+/** The binding's verdict on a whole state: a function giving null when it can be drawn, else a sentence. */
+function stateChecker(wasm, words) {
+  return (s) => {
+    try {
+      wasm.validate(s.params);
+      if (s.mode === "rail") wasm.validate_railway(s.params, s.railway);
+      return null;
+    } catch (e) {
+      return words.plain(e);
+    }
+  };
+}
+
+/** The plot as shown, painted again on a new canvas (the page's is not, once the plot worker paints it): a PNG data URL. */
+function plotPicture(plot, explorer, canvas) {
+  const dpr = plot.size(); // sizes the canvas first
+  return plotCanvas(explorer, canvas.width, canvas.height, dpr).toDataURL("image/png");
 }
 
 /** Apply a fragment: everything the link holds, the rest its defaults. */

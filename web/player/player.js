@@ -11,11 +11,10 @@
 import { startWorker } from "../rpc/worker-rpc.js";
 import { showStep } from "./step-view.js";
 import { progressOf, saveProgress } from "./store.js";
+import { courseList, fetchJson, lessonText, ownFile } from "./course.js";
 import { printWorksheet } from "./worksheet.js";
 
 const WORKER_URL = new URL("./worker.js", import.meta.url);
-/** The largest lesson file read, bytes (the engine's lesson::MAX_LESSON_BYTES, 4 MiB). */
-export const MAX_LESSON_BYTES = 4 << 20;
 
 /**
  * The player, in the page's #lesson section. `ctx`: {model, applyLink(hash), writeLink(),
@@ -54,6 +53,8 @@ export function createPlayer(ctx) {
   }
   if (new URLSearchParams(location.search).get("present") === "1") setPresent(true);
 
+  const pickFile = (f) => openLesson({ file: f }, 0);
+
   /** The course's list, with each lesson's progress, and the ways to open one's own file. */
   async function showCourse() {
     show();
@@ -66,76 +67,9 @@ export function createPlayer(ctx) {
       status.textContent = `The course could not be read: ${e.message}`;
       return;
     }
-    body.replaceChildren(courseList(index.lessons || [], (l) => openLesson({ lesson: l.id }, 0)), ownFile());
+    body.replaceChildren(courseList(index.lessons || [], (l) => openLesson({ lesson: l.id }, 0)), ownFile(pickFile));
     status.textContent = "";
     body.querySelector("button")?.focus();
-  }
-
-  function courseList(lessons, onPick) {
-    const list = document.createElement("ol");
-    list.className = "course";
-    for (const l of lessons) {
-      const li = document.createElement("li");
-      const b = document.createElement("button");
-      b.type = "button";
-      b.dataset.lessonOpen = l.id;
-      b.textContent = `${l.title}`;
-      b.addEventListener("click", () => onPick(l));
-      const p = progressOf(l.id);
-      const note = document.createElement("span");
-      note.className = "status";
-      note.textContent = ` ${l.minutes} min${p.step ? `, you reached step ${p.step}` : ""}`;
-      li.append(b, note);
-      list.append(li);
-    }
-    return list;
-  }
-
-  /** "Open your own lesson file": a file read here, or a URL on this site. */
-  function ownFile() {
-    const box = document.createElement("div");
-    box.className = "own-lesson";
-    const label = document.createElement("label");
-    label.className = "file-button";
-    label.htmlFor = "lesson-file";
-    label.textContent = "Open your own lesson file (JSON)";
-    const input = document.createElement("input");
-    Object.assign(input, { type: "file", id: "lesson-file", className: "file-input", accept: ".json,application/json" });
-    input.addEventListener("change", () => {
-      const f = input.files && input.files[0];
-      input.value = "";
-      if (f) openLesson({ file: f }, 0);
-    });
-    const hint = document.createElement("p");
-    hint.className = "hint";
-    hint.textContent = "The file is read in this browser and never uploaded. Check it first with groundvib lesson check FILE.";
-    box.append(label, input, hint);
-    return box;
-  }
-
-  /** The text of a lesson from its source: the course, a same-origin URL, or a file. */
-  async function lessonText(source) {
-    if (source.file) {
-      if (source.file.size > MAX_LESSON_BYTES) throw new Error(`the file is ${source.file.size} bytes; a lesson file is at most ${MAX_LESSON_BYTES} bytes (4 MiB)`);
-      return source.file.text();
-    }
-    let url;
-    if (source.lesson) {
-      const index = await fetchJson("lessons/index.json");
-      const entry = (index.lessons || []).find((l) => l.id === source.lesson);
-      if (!entry) throw new Error(`the course has no lesson “${source.lesson}”`);
-      url = new URL(`lessons/${entry.file}`, location.href);
-    } else {
-      url = new URL(source.lessonUrl, location.href);
-      if (url.origin !== location.origin) throw new Error(`lesson-url: ${url.origin} is another site; a lesson is read from this page's own site only`);
-    }
-    const r = await fetch(url);
-    if (!r.ok) throw new Error(`${url.pathname}: the server answered ${r.status}`);
-    const length = Number(r.headers.get("content-length"));
-    if (length > MAX_LESSON_BYTES) throw new Error(`${url.pathname} is ${length} bytes; a lesson file is at most ${MAX_LESSON_BYTES} bytes (4 MiB)`);
-    const text = await r.text();
-    if (text.length > MAX_LESSON_BYTES) throw new Error(`${url.pathname} is over ${MAX_LESSON_BYTES} bytes; a lesson file is at most 4 MiB`);
-    return text;
   }
 
   /**
@@ -151,7 +85,7 @@ export function createPlayer(ctx) {
     } catch (e) {
       const name = source.file ? source.file.name : source.lesson || source.lessonUrl;
       status.textContent = `This lesson cannot be used (${name}): ${e.message}`;
-      body.replaceChildren(ownFile());
+      body.replaceChildren(ownFile(pickFile));
       title.textContent = "Lessons";
       return;
     }
@@ -214,10 +148,4 @@ export function createPlayer(ctx) {
     /** The lesson open and its step, for the tests: {id, step, steps} or null. */
     current: () => (open ? { id: open.lesson.id, step: open.step, steps: open.lesson.steps.length } : null),
   };
-}
-
-async function fetchJson(url) {
-  const r = await fetch(url);
-  if (!r.ok) throw new Error(`${url}: the server answered ${r.status}`);
-  return r.json();
 }

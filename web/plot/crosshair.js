@@ -1,11 +1,14 @@
 // groundvib explorer: the main plot's two canvases (the plot and the crosshair overlay above
 // it), kept at device resolution, and the crosshair that reads frequency and PSD under the
-// pointer. Each drawing (the model's "shown") clears the crosshair.
+// pointer (or where a phone's plot is tapped), and the picked frequency's dashed line. Each
+// drawing (the model's "shown") clears the crosshair and draws the picked line again.
 import { fmt, prettyUnit } from "../core/format.js";
 import { pixelRatio } from "../core/limits.js";
 
 /** The crosshair's colour (Okabe–Ito vermillion). */
 const COLOR = [213, 94, 0];
+/** The picked frequency's line (Okabe–Ito bluish green), as the teaching panels' dashed line. */
+const PICK_COLOR = [0, 158, 115];
 
 /**
  * Wire the plot. `explorer.probe(x)` reads the curve under device pixel x; `limits`: the
@@ -49,12 +52,41 @@ export function setupPlot({ model, canvas, overlay, explorer, limits, onResize }
   }
 
   let marked = false; // something is drawn on the overlay
+  let touchRead = false; // a tap's reading stays until the next tap or drawing
   const clear = () => {
     // (a cleared canvas is sent to the compositor again at the next frame: only when needed)
     if (marked) octx.clearRect(0, 0, overlay.width, overlay.height);
     marked = false;
+    drawPick();
   };
-  overlay.addEventListener("pointermove", (e) => {
+  /**
+   * The picked frequency (the model's pick, the teaching panels' and the link's f=) as a
+   * dashed vertical line with its value: the frame's frequency axis is logarithmic from
+   * f_range[0] at pixel column x_px[0] to f_range[1] at x_px[1].
+   */
+  function drawPick() {
+    const l = explorer.layout();
+    const f = model.get().pick;
+    if (!l || !l.frame || !(f > 0)) return;
+    const { x_px: [x0, x1], y_px: [y0, y1], f_range: [f0, f1] } = l.frame;
+    if (!(f >= f0 && f <= f1)) return;
+    const x = x0 + (Math.log(f / f0) / Math.log(f1 / f0)) * (x1 - x0);
+    marked = true;
+    octx.strokeStyle = `rgba(${PICK_COLOR.join(", ")}, 0.9)`;
+    octx.lineWidth = Math.max(1, dpr);
+    octx.setLineDash([6 * dpr, 4 * dpr]);
+    octx.beginPath();
+    octx.moveTo(x, y0);
+    octx.lineTo(x, y1);
+    octx.stroke();
+    octx.setLineDash([]);
+    octx.fillStyle = `rgb(${PICK_COLOR.join(", ")})`;
+    octx.font = `${Math.round(11 * dpr)}px sans-serif`;
+    const label = `picked ${fmt(f)} Hz`;
+    const w = octx.measureText(label).width;
+    octx.fillText(label, x + 4 * dpr + w > x1 ? x - 4 * dpr - w : x + 4 * dpr, y0 + 12 * dpr);
+  }
+  function read(e) {
     const rect = overlay.getBoundingClientRect();
     const p = explorer.probe((e.clientX - rect.left) * (overlay.width / rect.width));
     clear();
@@ -75,8 +107,14 @@ export function setupPlot({ model, canvas, overlay, explorer, limits, onResize }
     octx.arc(p.x, p.y, 4 * dpr, 0, 2 * Math.PI);
     octx.fill();
     cross.textContent = `f = ${fmt(p.frequency_hz)} Hz, PSD = ${psdText(p.psd)}`;
+  }
+  overlay.addEventListener("pointermove", (e) => e.pointerType !== "touch" && read(e));
+  // a tap on a phone reads the curve there, and the reading stays
+  overlay.addEventListener("pointerdown", (e) => {
+    touchRead = e.pointerType === "touch";
+    read(e);
   });
-  overlay.addEventListener("pointerleave", clear);
+  overlay.addEventListener("pointerleave", () => touchRead || clear());
 
   /** The probed PSD as the axis reads it: in dB (10·log10, re 1 unit) on a dB axis. */
   function psdText(psd) {
@@ -88,7 +126,12 @@ export function setupPlot({ model, canvas, overlay, explorer, limits, onResize }
   }
 
   model.onChange(({ changed }) => {
+    if (changed.has("pick") && !changed.has("shown")) {
+      if (!marked || !touchRead) clear();
+      return;
+    }
     if (!changed.has("shown")) return;
+    touchRead = false;
     clear();
     cross.textContent = PROMPT; // the units may have changed
   });
