@@ -155,12 +155,12 @@ test("player: a teacher's own lesson file from disk, a broken one, a too large o
   await page.click("#lessons-open");
   await page.waitForSelector("#lesson-file", { state: "attached" });
   await page.setInputFiles("#lesson-file", bad);
-  await page.waitForFunction(() => document.getElementById("lesson-status").textContent.includes("cannot be used"));
+  await page.waitForFunction(() => document.getElementById("lesson-status").textContent.includes("cannot be used")).catch(async (e) => assert.fail(`${e.message}: ${await page.textContent("#lesson-status")} ${await page.textContent("#lesson-body")}`));
   const said = await page.textContent("#lesson-status");
   assert.match(said, /broken-lesson\.json/);
   assert.match(said, /step 2: question\.tolerance/, said);
   await page.setInputFiles("#lesson-file", huge);
-  await page.waitForFunction(() => /at most \d+ bytes/.test(document.getElementById("lesson-status").textContent));
+  await page.waitForFunction(() => /at most \d+ bytes/.test(document.getElementById("lesson-status").textContent)).catch(async (e) => assert.fail(`${e.message}: ${await page.textContent("#lesson-status")}`));
   await page.setInputFiles("#lesson-file", good);
   const at = await current(page);
   assert.equal(at.title, "My own lesson");

@@ -41,7 +41,7 @@ export function ownFile(onFile) {
   input.addEventListener("change", () => {
     const f = input.files && input.files[0];
     input.value = "";
-    if (f) openLesson({ file: f }, 0);
+    if (f) onFile(f);
   });
   const hint = document.createElement("p");
   hint.className = "hint";
