@@ -264,9 +264,15 @@ test("band RMS against distance: drawn when opened, decays, marks u0 and follows
   await page.waitForFunction(() => /against distance/.test(document.getElementById("distance-text").textContent));
   assert.ok((await distinctColours(page, "distance-plot")) > 10, "drawn");
   const label = await page.getAttribute("#distance-plot", "aria-label");
-  const m = label.match(/: ([0-9.e+-]+) \S+ at ([0-9.]+) m, ([0-9.e+-]+) \S+ at ([0-9.]+) m; the model holds for a at least u0 = 50 m/);
+  const m = label.match(/: ([0-9.e+-]+) \S+ at ([0-9.]+) m, ([0-9.e+-]+) \S+ at ([0-9.]+) m; geometric spreading alone \(an undamped road 1000 m long\), from ([0-9.e+-]+) \S+ at ([0-9.]+) m, would give ([0-9.e+-]+) \S+ at ([0-9.]+) m; the model holds for a at least u0 = 50 m/);
   assert.ok(m, label);
   assert.ok(Number(m[1]) > 3 * Number(m[3]), `decays from ${m[1]} at ${m[2]} m to ${m[3]} at ${m[4]} m`);
+  // the spreading-only reference through the curve at 5 m: √(asinh(L/2a)/asinh(L/2a0)), L = 1 km,
+  // below the damped curve's fall (material damping adds to the spreading)
+  assert.equal(Number(m[6]), 5, "the reference starts from the curve's first point, 5 m");
+  const want = Number(m[5]) * Math.sqrt(Math.asinh(1000 / (2 * Number(m[8]))) / Math.asinh(1000 / (2 * Number(m[6]))));
+  assert.ok(Math.abs(Number(m[7]) / want - 1) < 2e-3, `spreading alone ${m[7]} against ${want}`);
+  assert.ok(Number(m[7]) > Number(m[3]), "the damped road falls faster than spreading alone");
   // a slider change redraws the distance plot once the sliders pause
   const h = await canvasHash(page, "distance-plot");
   const before = await page.evaluate(() => performance.getEntriesByName("distance").length);
