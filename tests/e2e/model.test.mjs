@@ -29,7 +29,13 @@ test("the explorer links to the model page, which explains the chain with its eq
   for (const eq of ["(eq. 7)", "(Fig. 2)", "(eq. 9)", "(eqs. 8 and 10, corrected)", "(eq. 13)", "(eq. 6)", "(eq. 11)"]) {
     assert.ok(headings.includes(eq), `${eq} in ${headings}`);
   }
-  // its own stylesheet loaded (a border on the equation boxes)
+  // the chain's diagram: six stages in order, each a link to a section that exists, none cut off
+  const stages = await page.$$eval(".chain-diagram a", (as) =>
+    as.map((a) => ({ href: a.getAttribute("href"), there: Boolean(document.querySelector(a.getAttribute("href"))), right: a.getBoundingClientRect().right })),
+  );
+  assert.deepEqual(stages.map((x) => x.href), ["#road", "#vehicle", "#traffic", "#load", "#ground", "#integral"]);
+  assert.ok(stages.every((x) => x.there && x.right <= page.viewportSize().width + 1), JSON.stringify(stages));
+    // its own stylesheet loaded (a border on the equation boxes)
   const border = await page.$eval(".eq", (el) => getComputedStyle(el).borderLeftStyle);
   assert.equal(border, "solid");
   const csp = await page.getAttribute('meta[http-equiv="Content-Security-Policy"]', "content");
