@@ -71,6 +71,28 @@ fn pin_label(pin: &Pin, current: &Params, current_rail: Option<&RailwayConfig>) 
 }
 
 /// `"v = 20 m/s, D = 0.003 s"`: the parameters of `pin` that differ from `current`.
+/// A parameter's symbol and unit as a plot's legend writes them: Greek letters and Unicode
+/// sub- and superscripts where the engine's symbols are ASCII (`xi1` → `ξ₁`, `m^3/rad` →
+/// `m³/rad`), as the page's captions write them with HTML.
+fn shown(symbol: &'static str, unit: &'static str) -> (&'static str, String) {
+    let symbol = match symbol {
+        "u0" => "u₀",
+        "m1" => "m₁",
+        "sigma_m1" => "σ_m₁",
+        "w0" => "w₀",
+        "mu" => "μ",
+        "omega1" => "ω₁",
+        "omega2" => "ω₂",
+        "xi1" => "ξ₁",
+        "xi2" => "ξ₂",
+        "s_y0" => "S_y₀",
+        "gamma0" => "γ₀",
+        "rho" => "ρ",
+        other => other,
+    };
+    (symbol, unit.replace("^3", "³").replace("^2", "²"))
+}
+
 pub(crate) fn difference_label(pin: &Params, current: &Params) -> String {
     let mut parts = Vec::new();
     for key in KEYS {
@@ -78,7 +100,8 @@ pub(crate) fn difference_label(pin: &Params, current: &Params) -> String {
             continue;
         };
         if (a - b).abs() > 1e-12 * a.abs().max(b.abs()) {
-            let (symbol, unit) = spec(key).map_or((*key, ""), |s| (s.symbol, s.unit));
+            let (symbol, unit) =
+                spec(key).map_or((*key, String::new()), |s| shown(s.symbol, s.unit));
             let unit = if unit == "-" {
                 String::new()
             } else {
@@ -260,6 +283,11 @@ mod tests {
         assert_eq!(difference_label(&q, &p), "v = 20 m/s, D = 0.003 s");
         assert_eq!(difference_label(&p, &p), "same as the current parameters");
         let r = p.with("xi1", 0.1).unwrap();
-        assert_eq!(difference_label(&r, &p), "xi1 = 0.1");
+        assert_eq!(difference_label(&r, &p), "ξ₁ = 0.1");
+        let t = p.with("s_y0", 1e-6).unwrap().with("rho", 1800.0).unwrap();
+        assert_eq!(
+            difference_label(&t, &p),
+            "S_y₀ = 1.000e-6 m³/rad, ρ = 1800 kg/m³"
+        );
     }
 }
