@@ -252,10 +252,31 @@ test("random record: plot, Welch overlay, CSV and WAV downloads parse back", asy
   assert.equal(bytes.subarray(0, 4).toString("latin1"), "RIFF");
   assert.equal(bytes.subarray(8, 12).toString("latin1"), "WAVE");
   assert.match(await page.textContent("#synth-wav-note"), /w × [0-9.]+e-?[0-9]+ m\/s²/);
+  // the Welch estimate in words, and its 95 % χ² band on the main plot
+  assert.match(await page.textContent("#synth-status"), /1024-sample segments \(resolution 0\.25 Hz\), 9 averages at half overlap/);
+  assert.match((await legendText()).join(" | "), /Welch estimate's 95 % χ² band, upper edge \(ν = [0-9.]+\)/);
+  // a shorter segment: 39 averages of 256 samples, 1 Hz bins; ν by Percival & Walden's eq. 292b
+  // with the Hann window's half-overlap correlation (1/6)²
+  await page.fill("#synth-segment", "256");
+  await page.press("#synth-segment", "Enter");
+  await page.click("#synth-generate");
+  await settle();
+  const status = await page.textContent("#synth-status");
+  assert.match(status, /256-sample segments \(resolution 1 Hz\), 39 averages/, status);
+  const nu = Number(status.match(/ν = ([0-9.]+) degrees of freedom/)[1]);
+  const want = 78 / (1 + 2 * (1 - 1 / 39) / 36);
+  assert.ok(Math.abs(nu / want - 1) < 1e-3, `ν ${nu} against ${want}`);
+  // χ²(ν)/ν quantiles for ν ≈ 74: about 0.70 and 1.35
+  const [lo, hi] = status.match(/within ([0-9.]+) to ([0-9.]+) times the curve/).slice(1).map(Number);
+  assert.ok(lo > 0.66 && lo < 0.74 && hi > 1.3 && hi < 1.4, `${lo} ${hi}`);
+  // a segment the box refuses
+  await page.fill("#synth-segment", "4");
+  await page.press("#synth-segment", "Enter");
+  assert.match(await page.textContent("#synth-segment-error"), /Welch segment/);
   // hiding the overlay
   await page.uncheck("#synth-overlay");
   await settle();
-  assert.doesNotMatch((await legendText()).join(" | "), /random record/);
+  assert.doesNotMatch((await legendText()).join(" | "), /random record|χ² band/);
 });
 
 test("band RMS against distance: drawn when opened, decays, marks u0 and follows the sliders after a pause", async () => {

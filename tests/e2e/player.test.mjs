@@ -10,7 +10,7 @@ import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { readFileSync, writeFileSync, mkdirSync } from "node:fs";
 import { execFileSync } from "node:child_process";
-import { ROOT, OUT, openPage, settle, cli, runJson, VIEWPORT } from "./helpers.mjs";
+import { ROOT, OUT, openPage, settle, cli, runJson, VIEWPORT, axeViolations, screenshot } from "./helpers.mjs";
 
 const LESSONS = `${ROOT}web/lessons`;
 const index = JSON.parse(readFileSync(`${LESSONS}/index.json`, "utf8"));
@@ -295,4 +295,22 @@ test("player: the picked frequency is marked on the main plot, and a tap (phone)
   else await page.mouse.move(box.x, box.y);
   await page.waitForFunction(() => document.getElementById("crosshair").textContent.startsWith("f = "));
   await page.close();
+});
+
+test("player: no accessibility violation (axe) on a step with a prediction and a question, nothing wider than the window", async () => {
+  const audit = await openPage({ bypassCSP: true, path: "#lesson=moving-loads&step=3" });
+  try {
+    const p = audit.page;
+    await current(p);
+    assert.equal(await p.isVisible("[data-lesson-look]"), true);
+    await p.click("[data-lesson-look]");
+    await p.waitForFunction(() => document.querySelector("[data-lesson-predict]").dataset.looked === "true");
+    await settle(p);
+    const overflow = await p.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
+    assert.ok(overflow <= 1, `the page is ${overflow} px wider than the window`);
+    assert.deepEqual(await axeViolations(p), []);
+    await screenshot(p, "lesson");
+  } finally {
+    await audit.close();
+  }
 });

@@ -110,6 +110,8 @@ struct Synth {
     seed: u64,
     welch_hz: Vec<f64>,
     welch_psd: Vec<f64>,
+    /// The Welch estimate's 95 % χ² band, for the main plot.
+    band: record::RecordBandJs,
     /// The moments of the record's own spectral lines and the rates expected in its samples.
     lines: (Moments, SampledRates),
 }

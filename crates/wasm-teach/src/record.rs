@@ -6,7 +6,9 @@ use groundvib_chart::{Chart, Dash, Line};
 use groundvib_engine::assess::peaks::synthesis_lines;
 use groundvib_engine::assess::synthesis::{curve_psd, from_curve};
 use groundvib_engine::format::sig4;
-use groundvib_engine::measured::analysis::{welch, Record, WelchOptions};
+use groundvib_engine::measured::analysis::{welch, Record, WelchOptions, MIN_SEGMENT};
+use groundvib_engine::model::simulation::chi2_ratio_band;
+use groundvib_engine::spectrum::Curve;
 use groundvib_engine::Quantity;
 use groundvib_wasm_shared::canvas;
 use groundvib_wasm_shared::convert::{self, canvas_error, option_error, to_js_error};
@@ -36,27 +38,77 @@ struct SynthJs {
     cut: bool,
     welch_segment: usize,
     welch_averages: usize,
+    /// The Welch estimate's equivalent degrees of freedom (engine `welch_dof`).
+    welch_dof: f64,
+    /// Its 95 % band of `G/E[G]`, `[lo, hi]` (engine `chi2_ratio_band`).
+    welch_band: [f64; 2],
+    /// Its resolution `fs/L`, Hz.
+    resolution_hz: f64,
+    /// Where the estimate's lowest bins leave the band about the curve: the highest of the
+    /// lowest consecutive bins outside it (leakage from the larger content below), or `None`.
+    leaves_below_hz: Option<f64>,
     aria: String,
+}
+
+/// A Welch estimate's band for the main plot's `record.band`: `G/E[G]` within `[lo, hi]`
+/// with probability 0.95, `dof` equivalent degrees of freedom, resolution `fs/L` in Hz.
+#[derive(Serialize, Clone, Copy)]
+pub(crate) struct RecordBandJs {
+    lo: f64,
+    hi: f64,
+    dof: f64,
+    resolution_hz: f64,
+}
+
+/// The confidence of the Welch estimate's band on the main plot.
+const WELCH_BAND_LEVEL: f64 = 0.95;
+
+/// The lowest consecutive bins of the estimate `(f, G)` (from the first bin above 0 Hz and
+/// inside the curve's band) that fall outside `[lo, hi]` times the curve: the highest such
+/// frequency, or `None` when the first bin is inside.
+fn leaves_below(curve: &Curve, f: &[f64], g: &[f64], (lo, hi): (f64, f64)) -> Option<f64> {
+    let cf = &curve.frequency_hz;
+    let (f0, f1) = (cf[0], cf[cf.len() - 1]);
+    let mut last = None;
+    for (&x, &y) in f.iter().zip(g).filter(|(x, _)| **x >= f0 && **x <= f1) {
+        let i = cf.partition_point(|&c| c < x).clamp(1, cf.len() - 1);
+        let t = ((x / cf[i - 1]).ln() / (cf[i] / cf[i - 1]).ln()).clamp(0.0, 1.0);
+        let (a, b) = (curve.psd[i - 1], curve.psd[i]);
+        let theory = if a > 0.0 && b > 0.0 {
+            (a.ln() + t * (b / a).ln()).exp()
+        } else {
+            a + t * (b - a)
+        };
+        if theory > 0.0 && (y / theory < lo || y / theory > hi) {
+            last = Some(x);
+        } else {
+            break;
+        }
+    }
+    last
 }
 
 #[wasm_bindgen]
 impl Teach {
     /// A random record of `duration_s × sample_rate_hz` samples (rounded up to even) whose
     /// one-sided PSD is the state's curve (engine `from_curve`, seeded), its Welch PSD (Hann,
-    /// 1024-sample segments, half overlap) kept for the plot overlay ([`Teach::record_welch`]),
+    /// `segment`-sample segments, or 1024 clamped to the record for `segment` 0; half
+    /// overlap) with its 95 % χ² band kept for the plot overlay ([`Teach::record_welch`]),
     /// and its first seconds drawn on `canvas`. Returns `{samples, sample_rate_hz,
     /// duration_s, seed, quantity, unit, rms, expected_rms, nyquist_hz, cut, welch_segment,
-    /// welch_averages, aria}`.
+    /// welch_averages, welch_dof, welch_band, resolution_hz, leaves_below_hz, aria}`.
     ///
     /// # Errors
     /// A JS `Error` without a state, for a seed that is not a whole number in `0..=2^53`, a
-    /// non-positive duration or rate, a record longer than `MAX_RECORD_SAMPLES`, or if the
-    /// canvas cannot be drawn on.
+    /// non-positive duration or rate, a record longer than `MAX_RECORD_SAMPLES`, a segment
+    /// (`synth.segment`) that is not 0 or a whole number from `MIN_SEGMENT` to the record's
+    /// length, or if the canvas cannot be drawn on.
     pub fn synthesize(
         &mut self,
         seed: f64,
         duration_s: f64,
         sample_rate_hz: f64,
+        segment: f64,
         canvas: OffscreenCanvas,
     ) -> Result<JsValue, JsValue> {
         let s = self.state()?;
@@ -89,8 +141,25 @@ impl Teach {
         let mut n = n_exact as usize;
         n += n % 2;
         let seed = seed as u64;
+        if !(segment == 0.0
+            || (segment.fract() == 0.0 && segment >= MIN_SEGMENT as f64 && segment <= n as f64))
+        {
+            return Err(bad(
+                "synth.segment",
+                format!(
+                    "Welch segment {segment} samples: a whole number from {MIN_SEGMENT} to the record's {n} samples (or 0 for 1024)"
+                ),
+            ));
+        }
         let record = from_curve(&s.curve, sample_rate_hz, n, seed).map_err(to_js_error)?;
-        let spectrum = welch(&record, &WelchOptions::default()).map_err(to_js_error)?;
+        let options = WelchOptions {
+            segment: (segment > 0.0).then_some(segment as usize),
+            ..WelchOptions::default()
+        };
+        let spectrum = welch(&record, &options).map_err(to_js_error)?;
+        let band = chi2_ratio_band(spectrum.dof, WELCH_BAND_LEVEL);
+        let resolution_hz = sample_rate_hz / spectrum.segment as f64;
+        let leaves_below_hz = leaves_below(&s.curve, &spectrum.frequency_hz, &spectrum.psd, band);
         let lines = synthesis_lines(curve_psd(&s.curve), sample_rate_hz, n);
         let quantity = s.curve.quantity;
         let f = &s.curve.frequency_hz;
@@ -142,6 +211,10 @@ impl Teach {
             cut: f1 > nyquist,
             welch_segment: spectrum.segment,
             welch_averages: spectrum.averages,
+            welch_dof: spectrum.dof,
+            welch_band: [band.0, band.1],
+            resolution_hz,
+            leaves_below_hz,
             aria: format!(
                 "Random {} record against time, first {} s of {} s at {} Hz, seed {seed}; RMS {} {unit}",
                 format!("{quantity:?}").to_lowercase(),
@@ -157,14 +230,20 @@ impl Teach {
             seed,
             welch_hz: spectrum.frequency_hz,
             welch_psd: spectrum.psd,
+            band: RecordBandJs {
+                lo: band.0,
+                hi: band.1,
+                dof: spectrum.dof,
+                resolution_hz,
+            },
             lines,
         });
         Ok(convert::to_js(&out))
     }
 
     /// The last record's Welch PSD for the main plot's overlay: `{frequency_hz, psd,
-    /// quantity, seed}` (one-sided per Hz, in the record's quantity), or `null` without a
-    /// record.
+    /// quantity, seed, band: {lo, hi, dof, resolution_hz}}` (one-sided per Hz, in the
+    /// record's quantity; the band's ratios about the theory), or `null` without a record.
     pub fn record_welch(&self) -> JsValue {
         #[derive(Serialize)]
         struct Out<'a> {
@@ -172,6 +251,7 @@ impl Teach {
             psd: &'a [f64],
             quantity: &'static str,
             seed: u64,
+            band: RecordBandJs,
         }
         self.synth.as_ref().map_or(JsValue::NULL, |s| {
             convert::to_js(&Out {
@@ -179,6 +259,7 @@ impl Teach {
                 psd: &s.welch_psd,
                 quantity: s.quantity.name(),
                 seed: s.seed,
+                band: s.band,
             })
         })
     }

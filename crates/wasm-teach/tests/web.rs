@@ -101,13 +101,38 @@ fn records_are_synthesised_and_exported() {
     let mut t = teach_after(&mut ex, obj(&[]), JsValue::UNDEFINED);
     assert!(t.record_csv().is_none());
     assert!(t.record_samples().is_null());
-    let r = t.synthesize(3.0, 10.0, 128.0, off()).unwrap();
+    let r = t.synthesize(3.0, 10.0, 128.0, 0.0, off()).unwrap();
     assert_eq!(get(&r, "samples").as_f64(), Some(1280.0));
     assert_eq!(
         get(&r, "cut").as_bool(),
         Some(true),
         "100 Hz curve above 64 Hz Nyquist"
     );
+    // a chosen Welch segment: its degrees of freedom and 95 % band are the engine's
+    let r = t.synthesize(3.0, 10.0, 128.0, 256.0, off()).unwrap();
+    assert_eq!(num(&r, "welch_segment"), 256.0);
+    assert_eq!(num(&r, "welch_averages"), 9.0);
+    let dof = groundvib_engine::measured::analysis::welch_dof(
+        256,
+        128,
+        9,
+        groundvib_engine::measured::analysis::Window::Hann,
+    );
+    assert_eq!(num(&r, "welch_dof"), dof);
+    let (lo, hi) = groundvib_engine::model::simulation::chi2_ratio_band(dof, 0.95);
+    let band = js_sys::Array::from(&get(&r, "welch_band"));
+    assert_eq!(
+        (band.get(0).as_f64(), band.get(1).as_f64()),
+        (Some(lo), Some(hi))
+    );
+    assert_eq!(num(&r, "resolution_hz"), 0.5);
+    let w = t.record_welch();
+    assert_eq!(num(&get(&w, "band"), "dof"), dof);
+    for bad in [4.0, 1281.0, 100.5, -1.0, f64::NAN] {
+        let e = t.synthesize(3.0, 10.0, 128.0, bad, off()).unwrap_err();
+        assert_eq!(error_key(&e).as_deref(), Some("synth.segment"), "{bad}");
+    }
+    t.synthesize(3.0, 10.0, 128.0, 0.0, off()).unwrap();
     let csv = t.record_csv().unwrap();
     assert_eq!(csv.lines().count(), 1281);
     assert!(csv.starts_with("time_s,acceleration [m/s^2]\n"));
@@ -161,7 +186,7 @@ fn records_are_synthesised_and_exported() {
         .is_err());
     assert!(ex.set_record(vec![1.0], vec![1.0], "jerk", 1.0).is_err());
     // odd sample counts are rounded up to even; bad inputs are errors
-    let r = t.synthesize(1.0, 1.0, 33.0, off()).unwrap();
+    let r = t.synthesize(1.0, 1.0, 33.0, 0.0, off()).unwrap();
     assert_eq!(get(&r, "samples").as_f64(), Some(34.0));
     for (seed, d, fs) in [
         (-1.0, 1.0, 64.0),
@@ -169,7 +194,10 @@ fn records_are_synthesised_and_exported() {
         (1.0, 0.0, 64.0),
         (1.0, 1e6, 1e4),
     ] {
-        assert!(t.synthesize(seed, d, fs, off()).is_err(), "{seed} {d} {fs}");
+        assert!(
+            t.synthesize(seed, d, fs, 0.0, off()).is_err(),
+            "{seed} {d} {fs}"
+        );
     }
 }
 
@@ -178,7 +206,7 @@ fn a_record_counts_its_maxima_beside_the_predictions() {
     let mut ex = Explorer::new(canvas());
     let mut t = teach_after(&mut ex, obj(&[]), JsValue::UNDEFINED);
     assert!(t.draw_peaks(off()).is_err(), "no record yet");
-    t.synthesize(5.0, 120.0, 256.0, off()).unwrap();
+    t.synthesize(5.0, 120.0, 256.0, 0.0, off()).unwrap();
     let p = t.draw_peaks(off()).unwrap();
     let (c, q) = (get(&p, "counted"), get(&p, "predicted"));
     let duration = num(&p, "duration_s");

@@ -48,6 +48,19 @@ pub(crate) struct RecordLine {
     quantity: Quantity,
     seed: u64,
     show: bool,
+    /// The estimate's χ² band about the theory, `[lo, hi]` ratios, with its equivalent
+    /// degrees of freedom and the estimate's resolution (Hz): drawn as the main curve times
+    /// `lo` and `hi` from the resolution up.
+    band: Option<RecordBand>,
+}
+
+/// A Welch estimate's 95 % χ² band (web/panels/teach: engine `welch_dof`,
+/// `chi2_ratio_band`).
+pub(crate) struct RecordBand {
+    lo: f64,
+    hi: f64,
+    dof: f64,
+    resolution_hz: f64,
 }
 
 /// The legend text of a pin: what differs from the current parameters and mode.
@@ -202,6 +215,31 @@ pub(crate) fn record_from_js(v: &JsValue) -> Result<Option<RecordLine>, JsValue>
         quantity: q,
         seed: seed as u64,
         show,
+        band: record_band(&field(v, "band"))?,
+    }))
+}
+
+/// `record.band`: `{lo, hi, dof, resolution_hz}` with `0 < lo <= 1 <= hi`, `dof >= 1` and a
+/// positive resolution, or absent.
+fn record_band(v: &JsValue) -> Result<Option<RecordBand>, JsValue> {
+    if absent(v) {
+        return Ok(None);
+    }
+    let num = |k: &str| field(v, k).as_f64().unwrap_or(f64::NAN);
+    let (lo, hi, dof, resolution_hz) = (num("lo"), num("hi"), num("dof"), num("resolution_hz"));
+    let fine =
+        lo > 0.0 && lo <= 1.0 && hi >= 1.0 && hi.is_finite() && dof >= 1.0 && dof.is_finite();
+    if !(fine && resolution_hz > 0.0 && resolution_hz.is_finite()) {
+        return Err(to_js_error(option_error(
+            "record.band",
+            format!("expected {{lo, hi, dof, resolution_hz}} with 0 < lo <= 1 <= hi, dof >= 1 and a positive resolution; got lo {lo}, hi {hi}, dof {dof}, resolution {resolution_hz} Hz"),
+        )));
+    }
+    Ok(Some(RecordBand {
+        lo,
+        hi,
+        dof,
+        resolution_hz,
     }))
 }
 
@@ -269,6 +307,26 @@ pub(crate) fn what_if_lines(
                 .filter(|(_, y)| y.is_finite() && *y > 0.0)
                 .collect(),
         });
+        if let Some(b) = &s.band {
+            // the model's curve times the χ² ratios: where 95 % of the estimate's bins fall
+            for (ratio, side) in [(b.hi, "upper"), (b.lo, "lower")] {
+                extra.push(Series {
+                    label: format!(
+                        "Welch estimate's 95 % χ² band, {side} edge (ν = {:.1})",
+                        b.dof
+                    ),
+                    color: palette::BLACK_OI,
+                    dash: Dash::Dotted,
+                    role: Role::Record,
+                    distance_m: p.values().a,
+                    points: psd_plot::positive_points(curve)
+                        .into_iter()
+                        .filter(|(x, _)| *x >= b.resolution_hz)
+                        .map(|(x, y)| (x, y * ratio))
+                        .collect(),
+                });
+            }
+        }
     }
 }
 

@@ -382,10 +382,13 @@ function setupRecord(t) {
   // The record's inputs: number boxes whose committed values Generate uses.
   const synth = {};
   const boxes = {};
+  let segmentChosen = false; // the Welch segment typed (else 1024, clamped to the record)
   for (const [name, id, value, rule, unit] of [
     ["seed", "synth-seed", 1, { min: 0, max: 2 ** 53, integer: true }, ""],
     ["duration", "synth-duration", 60, { min: 0, minInclusive: false }, "s"],
     ["rate", "synth-rate", 256, { min: 0, minInclusive: false }, "Hz"],
+    // 1024 by default, clamped to the record as `groundvib psd`'s Welch default is
+    ["segment", "synth-segment", 1024, { min: 8, integer: true }, ""],
   ]) {
     const input = $(id);
     const label = document.querySelector(`label[for="${id}"]`).textContent.replace(/ \(.*\)$/, "");
@@ -396,16 +399,18 @@ function setupRecord(t) {
       error,
       rule: { test: (x) => inRange(x, rule), text: `${label} must be ${rangeWords(rule, unit)}` },
       unit,
-      format: name === "seed" ? String : boxText,
+      format: name === "seed" || name === "segment" ? String : boxText,
       current: () => synth[name],
       apply: (x) => {
         synth[name] = x;
+        if (name === "segment") segmentChosen = true;
         t.onDemo(); // the link holds the seed and the duration
       },
     });
   }
   $("synth-generate").addEventListener("click", async () => {
     const { seed, duration, rate } = synth;
+    const segment = segmentChosen ? synth.segment : 0;
     const state = drawnState();
     if (!state) {
       show(synthError, "no curve yet");
@@ -416,7 +421,7 @@ function setupRecord(t) {
     performance.mark("synth-start");
     let r;
     try {
-      r = await action(teachWorker().call("synthesize", { state, seed, duration, rate, size, peaksSize }));
+      r = await action(teachWorker().call("synthesize", { state, seed, duration, rate, segment, size, peaksSize }));
     } catch (e) {
       show(synthError, ctx.words.plain(e));
       return;
@@ -428,7 +433,7 @@ function setupRecord(t) {
     const info = r.info;
     lastSynth = info;
     const w = r.welch;
-    record = { frequency_hz: w.frequency_hz, psd: w.psd, quantity: w.quantity, seed: w.seed };
+    record = { frequency_hz: w.frequency_hz, psd: w.psd, quantity: w.quantity, seed: w.seed, band: w.band };
     model.set({ record: { ...record, show: synthOverlay.checked } });
     synthCanvas.setAttribute("aria-label", info.aria);
     const unit = prettyUnit(info.unit);
@@ -436,12 +441,25 @@ function setupRecord(t) {
       `${info.samples} samples at ${fmt(info.sample_rate_hz)} Hz (${fmt(info.duration_s)} s), seed ${info.seed}: RMS ${fmt(info.rms)} ${unit}; ` +
       `the curve gives ${fmt(info.expected_rms)} ${unit}` +
       (info.cut ? ` (up to the Nyquist frequency ${fmt(info.nyquist_hz)} Hz; the curve above it is left out)` : "") +
-      `. Welch PSD: Hann, ${info.welch_segment}-sample segments, ${info.welch_averages} averages.`;
+      `. ${welchWords(info)}`;
     csvButton.disabled = false;
     wavButton.disabled = false;
     $("synth-wav-note").textContent = "";
     redraw();
   });
+  /** The Welch estimate in words: its segments, resolution, degrees of freedom, band and leakage. */
+  function welchWords(info) {
+    const [lo, hi] = info.welch_band;
+    const leak =
+      info.leaves_below_hz == null
+        ? ""
+        : ` Up to ${fmt(info.leaves_below_hz)} Hz the estimate's lowest bins leave that band: with segments of ${fmt(info.welch_segment / info.sample_rate_hz)} s, a bin there is only ${fmt(info.resolution_hz)} Hz wide and the window's side lobes leak in the larger content below it (leakage), so the estimate there is not the model's. Longer segments move this lower.`;
+    return (
+      `Welch PSD: Hann, ${info.welch_segment}-sample segments (resolution ${fmt(info.resolution_hz)} Hz), ${info.welch_averages} averages at half overlap, ` +
+      `ν = ${fmt(info.welch_dof)} degrees of freedom: 95 % of its bins should lie within ${fmt(lo)} to ${fmt(hi)} times the curve (the dotted band). ` +
+      `Shorter segments give more averages and a narrower band, but coarser bins.${leak}`
+    );
+  }
   /** The record's maxima and up-crossings beside the predictions: the table and the histogram. */
   function showPeaks(p) {
     const body = peaksTable.tBodies[0];

@@ -70,9 +70,9 @@ serve(ready, {
    * `peaksSize`, also its maxima and up-crossings beside the predictions and the histogram of
    * its peak heights (`peaks`: {info, bitmap} or {error}).
    */
-  synthesize({ state, seed, duration, rate, size, peaksSize }) {
+  synthesize({ state, seed, duration, rate, segment = 0, size, peaksSize }) {
     setState(state);
-    const r = drawn(size, (c) => teach.synthesize(seed, duration, rate, c));
+    const r = drawn(size, (c) => teach.synthesize(seed, duration, rate, segment, c));
     const out = { info: r.out, bitmap: r.bitmap, welch: teach.record_welch() };
     const transfer = [r.bitmap];
     if (peaksSize) {

@@ -171,6 +171,40 @@ pub struct Spectrum {
     pub averages: usize,
     /// Segment length `L`, samples.
     pub segment: usize,
+    /// Equivalent degrees of freedom `ν` of each bin's estimate ([`welch_dof`]): `G/E[G]` is
+    /// about `χ²_ν/ν` for a Gaussian record.
+    pub dof: f64,
+}
+
+/// The equivalent degrees of freedom `ν` of a Welch estimate averaging `averages` segments of
+/// `segment` samples, `hop` samples apart, tapered by `window` (Percival & Walden 1993,
+/// *Spectral Analysis for Physical Applications*, eq. 292b, after Welch 1967):
+/// `ν = 2K / (1 + 2 Σ_{m=1}^{K−1} (1 − m/K) ρ(m·hop))` with the overlap correlation
+/// `ρ(s) = (Σ_t w_t w_{t+s})² / (Σ_t w_t²)²` (zero once `s ≥ L`). Segments that do not
+/// overlap give `ν = 2K`; the Hann window at half overlap has `ρ(L/2) = (1/6)² ≈ 0.0278`, so
+/// `ν ≈ 1.89 K` for many segments. The work is at most `L/hop ≤ 20` sums of `L` terms.
+///
+/// ```
+/// use groundvib_engine::measured::analysis::{welch_dof, Window};
+/// assert_eq!(welch_dof(256, 256, 10, Window::Hann), 20.0);
+/// // Hann, half overlap: ρ = (1/6)², the square of Harris's 16.7 % overlap correlation
+/// let nu = welch_dof(1024, 512, 100, Window::Hann);
+/// assert!((nu - 200.0 / (1.0 + 2.0 * 0.99 * 0.02778)).abs() < 0.05);
+/// ```
+pub fn welch_dof(segment: usize, hop: usize, averages: usize, window: Window) -> f64 {
+    let k = averages.max(1);
+    let hop = hop.max(1);
+    let w = window.weights(segment);
+    let s2: f64 = w.iter().map(|v| v * v).sum();
+    let mut sum = 0.0;
+    let mut m = 1;
+    while m < k && m * hop < segment {
+        let shift = m * hop;
+        let c: f64 = (0..segment - shift).map(|t| w[t] * w[t + shift]).sum();
+        sum += (1.0 - m as f64 / k as f64) * (c / s2).powi(2);
+        m += 1;
+    }
+    2.0 * k as f64 / (1.0 + 2.0 * sum)
 }
 
 /// Cross-spectral estimate of two records (same Welch settings for all three spectra).
@@ -345,7 +379,9 @@ fn welch_core(
 /// ```
 pub fn welch(record: &Record, opts: &WelchOptions) -> Result<Spectrum, Error> {
     let c = welch_core(&record.samples, None, record.sample_rate_hz, opts)?;
+    let (_, hop) = plan(record.samples.len(), opts)?;
     Ok(Spectrum {
+        dof: welch_dof(c.segment, hop, c.averages, opts.window),
         frequency_hz: c.frequency_hz,
         psd: c.gxx,
         averages: c.averages,

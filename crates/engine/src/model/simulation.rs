@@ -622,7 +622,21 @@ pub fn realisation_seed(seed: u64, i: u64) -> u64 {
 /// assert!((lo - 0.62163).abs() < 1e-3 && (hi - 1.46686).abs() < 1e-3);
 /// ```
 pub fn chi2_band(n: usize, level: f64) -> (f64, f64) {
-    let nu = 2.0 * n.max(1) as f64 / 3.0;
+    chi2_ratio_band(2.0 * n.max(1) as f64 / 3.0, level)
+}
+
+/// The two-sided `level` band of `χ²_ν/ν` (a spectral estimate of `ν` equivalent degrees of
+/// freedom about its expectation), by the Wilson–Hilferty cube-root approximation (accurate
+/// to about 1 % for `ν ≥ 3`); `ν` below 1 is taken as 1.
+///
+/// ```
+/// use groundvib_engine::model::simulation::chi2_ratio_band;
+/// // ν = 20: scipy.stats.chi2.ppf([0.025, 0.975], 20) / 20 = 0.4796, 1.7085.
+/// let (lo, hi) = chi2_ratio_band(20.0, 0.95);
+/// assert!((lo - 0.4796).abs() < 5e-3 && (hi - 1.7085).abs() < 5e-3);
+/// ```
+pub fn chi2_ratio_band(nu: f64, level: f64) -> (f64, f64) {
+    let nu = if nu.is_finite() { nu.max(1.0) } else { 1.0 };
     let z = normal_quantile(0.5 + 0.5 * level.clamp(0.0, 0.999_999));
     let c = 2.0 / (9.0 * nu);
     let q = |z: f64| (1.0 - c + z * c.sqrt()).max(0.0).powi(3);
