@@ -55,6 +55,12 @@ test("the chain: five stage plots and the integrand draw, follow the sliders and
     hashes[s] = await canvasHash(page, id);
   }
   assert.match(await page.getAttribute("#chain-vehicle", "aria-label"), /coupled modes at 1\.594 Hz and 8\.559 Hz/);
+  // f = v/λ on the road stage: at the default 30 m/s, 100 m at 0.3 Hz is off the band, 10 m at 3 Hz, 1 m at 30 Hz
+  const v = await page.evaluate(() => window.groundvibExplorer.params().v);
+  const road = await page.getAttribute("#chain-road", "aria-label");
+  const marks = [...road.matchAll(/λ = ([0-9.]+) m at ([0-9.]+) Hz/g)].map((m) => [Number(m[1]), Number(m[2])]);
+  assert.ok(marks.length >= 2, road);
+  for (const [l, f] of marks) assert.ok(Math.abs(f / (v / l) - 1) < 1e-3, `λ = ${l} m at ${f} Hz, v = ${v} m/s`);
   assert.ok((await distinctColours(page, "integrand")) > 10);
   assert.match(await page.getAttribute("#integrand", "aria-label"), /f = 8 Hz/);
   assert.match(await page.textContent("#doppler"), /Ω\/\(1 ± v\/v_R\)/);

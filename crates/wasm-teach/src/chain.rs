@@ -67,11 +67,22 @@ fn value(stage: Stage, model: &Model, w: f64) -> f64 {
     }
 }
 
+/// The road wavelengths 100, 10, 1 and 0.1 m that a speed of `v` m/s turns into
+/// frequencies `f = v/λ` inside `band` (Hz): `[(λ m, f Hz)]`, longest first (MODEL-NOTES:
+/// speed turns wavelength into frequency, `ω = vγ`).
+pub fn road_wavelengths(v: f64, band: (f64, f64)) -> Vec<(f64, f64)> {
+    [100.0, 10.0, 1.0, 0.1]
+        .into_iter()
+        .map(|l: f64| (l, v / l))
+        .filter(|&(_, fr)| fr >= band.0 && fr <= band.1)
+        .collect()
+}
+
 #[wasm_bindgen]
 impl Teach {
     /// Draw the chain's stages on five canvases (road, vehicle, mass, load, half-space), on
-    /// the last update's frequency band, with the coupled vehicle modes and `picked_hz`
-    /// marked. Returns `{stages: [{id, title, explanation, aria, axes}], modes_hz,
+    /// the last update's frequency band, with the coupled vehicle modes, the road wavelengths
+    /// ([`road_wavelengths`], road stage) and `picked_hz` marked. Returns `{stages: [{id, title, explanation, aria, axes}], modes_hz,
     /// picked_hz}`; `axes` (here and in the other panels' results) is the plot as drawn:
     /// `{x_ticks, y_ticks, y_range, clipped, legible, legend_outside}` (tick labels left to
     /// right and bottom to top; `clipped`, e.g. `"below 10⁻¹⁶"`, where a curve leaves the y
@@ -151,6 +162,20 @@ impl Teach {
                     });
                 }
             }
+            // f = v/λ: the road's wavelengths a decade apart, where the speed puts them
+            let wavelengths = if id == Stage::Road {
+                road_wavelengths(s.model.traffic().v, (f0, f1))
+            } else {
+                Vec::new()
+            };
+            for &(lambda, fr) in &wavelengths {
+                p.markers.push(Marker {
+                    x: fr,
+                    label: format!("λ = {} m", sig4(lambda)),
+                    color: palette::PURPLE,
+                    dash: Dash::Dotted,
+                });
+            }
             if picked_hz.is_finite() && picked_hz > 0.0 {
                 p.markers.push(Marker {
                     x: picked_hz,
@@ -166,6 +191,12 @@ impl Teach {
                     sig4(modes_hz[0]),
                     sig4(modes_hz[1])
                 )
+            } else if !wavelengths.is_empty() {
+                let marks: Vec<String> = wavelengths
+                    .iter()
+                    .map(|(l, fr)| format!("λ = {} m at {} Hz", sig4(*l), sig4(*fr)))
+                    .collect();
+                format!("; road wavelengths marked at f = v/λ: {}", marks.join(", "))
             } else {
                 String::new()
             };
@@ -188,5 +219,24 @@ impl Teach {
             modes_hz,
             picked_hz,
         }))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::road_wavelengths;
+
+    #[test]
+    fn wavelengths_become_frequencies_through_the_speed() {
+        // 25 m/s: 10 m at 2.5 Hz, 1 m at 25 Hz; 100 m (0.25 Hz) and 0.1 m (250 Hz) fall outside
+        assert_eq!(
+            road_wavelengths(25.0, (0.5, 100.0)),
+            vec![(10.0, 2.5), (1.0, 25.0)]
+        );
+        // doubling the speed doubles each frequency
+        assert_eq!(
+            road_wavelengths(50.0, (0.5, 100.0)),
+            vec![(100.0, 0.5), (10.0, 5.0), (1.0, 50.0)]
+        );
     }
 }
