@@ -208,6 +208,16 @@ test("pins: up to six in the legend with what differs, kept across a quantity sw
   legend = await legendText();
   assert.match(legend[1], /pin 1: v = 30 m\/s, D = 0\.00146 s/);
   assert.match(legend[2], /pin 2: D = 0\.00146 s/);
+  // the pins beside the chain's stages and the distance curve
+  const chainWasOpen = await page.evaluate(() => document.getElementById("chain").open);
+  await page.evaluate(() => (document.getElementById("chain").open = document.getElementById("distance").open = true));
+  await page.waitForFunction(() => /; 2 pinned curves beside it/.test(document.getElementById("chain-road").getAttribute("aria-label") || ""));
+  await page.waitForFunction(() => /2 pinned curves beside it/.test(document.getElementById("distance-plot").getAttribute("aria-label") || ""));
+  await page.evaluate((c) => {
+    document.getElementById("distance").open = false;
+    document.getElementById("chain").open = c;
+  }, chainWasOpen);
+  await settle();
   // dragging still redraws with pins
   const h = await canvasHash(page);
   await moveSlider("a", 5);

@@ -152,6 +152,23 @@ impl Teach {
                 width: 1.8,
                 points: std::mem::take(&mut series[k]),
             });
+            // the pins' stages (road pins on a road), in the main plot's pin colours
+            if rail.is_none() {
+                for (i, pin) in self.pins.iter().enumerate() {
+                    let (color, dash) = palette::LINE_STYLES[i % palette::LINE_STYLES.len()];
+                    p.lines.push(Line {
+                        label: format!("pin {}", i + 1),
+                        color,
+                        dash,
+                        width: 1.4,
+                        points: coarse
+                            .hz()
+                            .iter()
+                            .map(|&fr| (fr, value(id, pin, TAU * fr)))
+                            .collect(),
+                    });
+                }
+            }
             if id == Stage::Vehicle {
                 for (i, m) in modes_hz.iter().enumerate() {
                     p.markers.push(Marker {
@@ -199,6 +216,13 @@ impl Teach {
                 format!("; road wavelengths marked at f = v/λ: {}", marks.join(", "))
             } else {
                 String::new()
+            };
+            let extra = match (rail, self.pins.len()) {
+                (None, n) if n > 0 => format!(
+                    "{extra}; {n} pinned curve{} beside it",
+                    if n == 1 { "" } else { "s" }
+                ),
+                _ => extra,
             };
             stages.push(StageJs {
                 id,

@@ -37,7 +37,8 @@ impl Teach {
     /// [`DISTANCE_FREQS`] frequencies; the validity limit `a >= u0` and the current `a` are
     /// marked. Beside it, the "geometric spreading only" reference ([`spreading_only`]: an
     /// undamped road [`SPREADING_ROAD_M`] long) through the curve's first point, so that what
-    /// material damping adds is seen. Returns `{points: [[distance_m, rms]], spreading:
+    /// material damping adds is seen; the road pins' curves too ([`Teach::set_pins`], each
+    /// costing as much as the main one). Returns `{points: [[distance_m, rms]], spreading:
     /// [[distance_m, rms]], spreading_road_m, unit, band_hz, u0_m, a_m, aria, axes}`.
     ///
     /// # Errors
@@ -76,6 +77,20 @@ impl Teach {
             width: 1.8,
             points: points.clone(),
         });
+        if s.railway.is_none() {
+            for (i, pin) in self.pins.iter().enumerate() {
+                let (color, dash) = palette::LINE_STYLES[i % palette::LINE_STYLES.len()];
+                let pts = rms_vs_distance(pin, q, band.0, band.1, &distances, DISTANCE_FREQS)
+                    .map_err(to_js_error)?;
+                p.lines.push(Line {
+                    label: format!("pin {}", i + 1),
+                    color,
+                    dash,
+                    width: 1.4,
+                    points: pts,
+                });
+            }
+        }
         let spreading: Vec<(f64, f64)> = match points.first() {
             Some(&(a0, r0)) if r0 > 0.0 => points
                 .iter()
@@ -147,8 +162,15 @@ impl Teach {
                     sig4(n100.0)
                 )
             });
+        let pinned = match (rail, self.pins.len()) {
+            (false, n) if n > 0 => format!(
+                "; {n} pinned curve{} beside it",
+                if n == 1 { "" } else { "s" }
+            ),
+            _ => String::new(),
+        };
         let aria = format!(
-            "Band RMS {} against distance, {}–{} Hz: {} {unit} at {} m, {} {unit} at {} m{spread100}; {validity}.",
+            "Band RMS {} against distance, {}–{} Hz: {} {unit} at {} m, {} {unit} at {} m{spread100}; {validity}{pinned}.",
             q.name(),
             sig4(band.0),
             sig4(band.1),

@@ -124,7 +124,12 @@ pub struct Teach {
     /// The drawn state's vehicle mix (road mode with streams), for the bands.
     mix: Option<groundvib_engine::model::mix::Mix>,
     synth: Option<Synth>,
+    /// The main plot's road pins, drawn beside the chain's stages and the distance curve.
+    pins: Vec<groundvib_engine::Model>,
 }
+
+/// The most pins the panels draw (the page's and the link's bound).
+pub const MAX_PINS: usize = groundvib_engine::link::MAX_PINS;
 
 impl Default for Teach {
     fn default() -> Self {
@@ -142,7 +147,43 @@ impl Teach {
             state: None,
             mix: None,
             synth: None,
+            pins: Vec::new(),
         }
+    }
+
+    /// The main plot's road pins (`[params]`, at most [`MAX_PINS`]; `null`/`undefined`:
+    /// none), drawn on the chain's stages and the distance plot in the main plot's pin
+    /// colours. Railway pins are not passed: the chain's stages and the distance curve of a
+    /// pin are those of a road.
+    ///
+    /// # Errors
+    /// A JS `Error` keyed `pins` for more than [`MAX_PINS`] or a list that is not one, or
+    /// naming a pin's bad key.
+    pub fn set_pins(&mut self, pins: JsValue) -> Result<(), JsValue> {
+        use groundvib_wasm_shared::convert::{option_error, params_from_js, to_js_error};
+        if pins.is_null() || pins.is_undefined() {
+            self.pins.clear();
+            return Ok(());
+        }
+        if !js_sys::Array::is_array(&pins) {
+            return Err(to_js_error(option_error(
+                "pins",
+                "expected a list of parameter sets".into(),
+            )));
+        }
+        let list = js_sys::Array::from(&pins);
+        if list.length() as usize > MAX_PINS {
+            return Err(to_js_error(option_error(
+                "pins",
+                format!("{} pins: at most {MAX_PINS}", list.length()),
+            )));
+        }
+        let mut models = Vec::with_capacity(list.length() as usize);
+        for p in list.iter() {
+            models.push(groundvib_engine::Model::new(&params_from_js(&p)?));
+        }
+        self.pins = models;
+        Ok(())
     }
 
     /// The state the panels draw: `params` and `options` as drawn on the main plot (as for

@@ -643,7 +643,7 @@ export function setupTeach(wasm, ctx) {
     if (!worker) worker = startWorker(new URL("./worker.js", import.meta.url));
     return worker;
   };
-  let last = null; // the state of the last drawing of the main plot: {params, options, frequency_hz, psd}
+  let last = null; // the state of the last drawing of the main plot: {params, options, frequency_hz, psd, mix, pins}
   const drawnState = () => last;
   let synthBusy = 0;
 
@@ -725,7 +725,9 @@ export function setupTeach(wasm, ctx) {
   return {
     /** Ask for the open panels of a drawing of the main plot (a layer of the backend's draw). */
     draw(layer) {
-      last = layer.plot;
+      // the main plot as drawn, with its road pins (the chain's stages and the distance plot draw them too)
+      const pins = model.get().pins.filter((p) => !p.railway && !(layer.plot.options && layer.plot.options.railway)).map((p) => p.params);
+      last = { ...layer.plot, pins };
       requestPanels();
       if (distance.open) distancePanel.schedule();
     },

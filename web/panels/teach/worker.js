@@ -13,6 +13,7 @@ let teach = null;
 function setState(s) {
   if (!teach) teach = new Teach();
   teach.set_state(s.params, s.options, s.frequency_hz, s.psd, s.mix || null);
+  teach.set_pins(s.pins || null); // the road pins, drawn on the stages and the distance plot
 }
 
 /** Draw on a new OffscreenCanvas of `size` [w, h]; returns {out, bitmap}. */
