@@ -137,6 +137,13 @@ test("simulate traffic: after 16 realisations at least 90 % inside the χ² band
   const share = Number(await page.getAttribute("#sim-share", "data-share"));
   assert.ok(share >= 0.9, `share inside the χ² band after 16 realisations: ${share}`);
   assert.match(await page.textContent("#sim-share"), /After 16 realisations: [\d.]+ % of the \d+ resolved frequencies are inside the 95 % χ² band/);
+  // why it starts above the main plot's 0.5 Hz, and the ring that would reach it: L·(f/0.5)², the
+  // model's attenuation growing as ω²
+  const said = await page.textContent("#sim-share");
+  const why = said.match(/The spectrum starts at ([0-9.]+) Hz, not at the main plot's 0\.5 Hz: .* ring road of ([0-9.]+) m .* A ring of about ([0-9.]+) m would reach 0\.5 Hz/);
+  assert.ok(why, said);
+  const [from, ring, need] = why.slice(1).map(Number);
+  assert.ok(Math.abs(need / (ring * (from / 0.5) ** 2) - 1) < 0.01, `${need} m against ${ring}·(${from}/0.5)²`);
   for (const id of ["sim-road", "sim-record", "sim-spectrum"]) assert.ok((await distinctColours(page, id)) > 3, `${id} drawn`);
   await page.waitForFunction(() => /averaged periodogram of (16|64) realisations/.test(document.getElementById("sim-spectrum").getAttribute("aria-label")), null, { timeout: 20000 });
   const long = await page.evaluate(() => window.__simLong);

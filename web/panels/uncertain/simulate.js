@@ -14,7 +14,7 @@ import { failure, uncertainWorker } from "./client.js";
 import { blit } from "../bitmap.js";
 import { STALE } from "../../rpc/latest.js";
 import { numberBox } from "../../controls/commit.js";
-import { boxText } from "../../core/format.js";
+import { boxText, fmt } from "../../core/format.js";
 import { SIM_FIELDS, checkSim, simDefaults, simRangeWords } from "../../link/sim.js";
 
 /** Realisations per message of the worker (the progress mark's step). */
@@ -31,6 +31,22 @@ export function milestones(total) {
 }
 
 /** Wire the simulation. `ctx`: {model, words, limits}. */
+/**
+ * Why the simulated spectrum starts above the main plot's band, in words: below `from_hz` the
+ * ground's damping is too weak for a ring of `length_m` (a wave goes round the ring before it
+ * dies out, αL < 2π). The model's attenuation grows as ω² (α = Dω²/2v_R), so the ring that
+ * resolves a frequency f is length_m · (from_hz/f)² long.
+ */
+function belowWords({ from_hz, length_m }, mainFrom = 0.5) {
+  if (from_hz == null) return " No frequency is resolved on this ring: lengthen the road.";
+  if (!(from_hz > mainFrom * 1.01)) return "";
+  const need = length_m * (from_hz / mainFrom) ** 2;
+  return (
+    ` The spectrum starts at ${fmt(from_hz)} Hz, not at the main plot's ${fmt(mainFrom)} Hz: below that the ground's damping is too weak for a ring road of ${boxText(length_m)} m ` +
+    `(a wave would go round the ring before it dies out), so the body-bounce peaks below it are not shown. A ring of about ${boxText(Number(need.toPrecision(3)))} m would reach ${fmt(mainFrom)} Hz, at about ${fmt(need / length_m)} times the work.`
+  );
+}
+
 export function setupSimulate(wasm, ctx) {
   const { model, words, limits } = ctx;
   const $ = (id) => document.getElementById(id);
@@ -43,7 +59,12 @@ export function setupSimulate(wasm, ctx) {
   const hints = canvases.map((c) => $(`${c.id}-hint`));
   let worker = null; // started with the first run
   let count = 0; // realisations received in this run
-  const show = milestoneShower({ canvases, hints, share, status, words });
+  // the main plot's lowest frequency, which the simulated spectrum is compared with
+  const mainFrom = () => {
+    const c = ctx.explorer && ctx.explorer.curve ? ctx.explorer.curve() : null;
+    return c && c.frequency_hz && c.frequency_hz.length ? c.frequency_hz[0] : 0.5;
+  };
+  const show = milestoneShower({ canvases, hints, share, status, words, mainFrom });
 
   // ---- the settings: committed only when whole and valid -----------------------------------
   const settings = () => ({ ...simDefaults(limits), ...(model.get().sim || {}) });
@@ -155,7 +176,7 @@ export function setupSimulate(wasm, ctx) {
  * slow-down 260 ms); the share is said after the last, so that it never names a plot not
  * yet shown.
  */
-function milestoneShower({ canvases, hints, share, status, words }) {
+function milestoneShower({ canvases, hints, share, status, words, mainFrom = () => 0.5 }) {
   const blits = [];
   function pump() {
     const job = blits.shift();
@@ -180,7 +201,7 @@ function milestoneShower({ canvases, hints, share, status, words }) {
       const pct = resolved ? (100 * inside) / resolved : 0;
       share.dataset.share = String(pct / 100);
       share.dataset.realisations = String(n);
-      share.textContent = `After ${n} realisation${n === 1 ? "" : "s"}: ${pct.toFixed(1)} % of the ${resolved} resolved frequencies are inside the 95 % χ² band (${lo.toFixed(3)} to ${hi.toFixed(3)} times the analytical curve).`;
+      share.textContent = `After ${n} realisation${n === 1 ? "" : "s"}: ${pct.toFixed(1)} % of the ${resolved} resolved frequencies are inside the 95 % χ² band (${lo.toFixed(3)} to ${hi.toFixed(3)} times the analytical curve).${belowWords(d.share, mainFrom())}`;
     });
     if (blits.length === d.bitmaps.filter(Boolean).length + 1) setTimeout(pump, 0);
   }

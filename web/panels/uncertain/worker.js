@@ -7,7 +7,7 @@
 //   simulate({params, request: {seed, length_m, f_max_hz, quantity, spectrum}, total, batch,
 //     draw: {milestones, sizes: [[w, h] | null] × 3, dpr}}) → one progress {count} per batch
 //     of `batch` realisations until `total` (the periodograms are added up here), with
-//     `drawn: {bitmaps: [ImageBitmap | null] × 3, arias, share: {n, inside, resolved, lo, hi}}`
+//     `drawn: {bitmaps: [ImageBitmap | null] × 3, arias, share: {n, inside, resolved, lo, hi, from_hz, length_m}}`
 //     when the count reaches a milestone (the snapshot at the first, the average at each: drawn
 //     on OffscreenCanvases, transferred), then the answer {done: true, ms}.
 // The page (web/panels/uncertain/panel.js, simulate.js) calls it with the rpc client's
@@ -35,7 +35,10 @@ function drawMilestone(first, sum, n, { sizes, dpr }, snapshot) {
     const r = average[i] / first.theory[i];
     if (r >= lo && r <= hi) inside += 1;
   }
-  const share = { n, inside, resolved, lo, hi };
+  // the lowest resolved frequency: below it a wave goes round the ring before it dies out (αL < 2π)
+  const firstResolved = first.resolved.indexOf(true);
+  const from_hz = firstResolved < 0 ? null : first.frequency_hz[firstResolved];
+  const share = { n, inside, resolved, lo, hi, from_hz, length_m: first.length_m };
   const canvases = sizes.map((s, i) => (s && (snapshot || i === 2) ? new OffscreenCanvas(s[0], s[1]) : null));
   const data = {
     frequency_hz: first.frequency_hz,
