@@ -29,6 +29,8 @@ import { setupTraffic } from "./controls/traffic.js";
 import { mixRefusal, setupMix } from "./controls/mix.js";
 import { mixProblem } from "./link/mix.js";
 import { setupDemo } from "./link/demo-page.js";
+import { setupEmbedFrame } from "./share/embed-frame.js";
+import { setupEmbedCode } from "./share/embed-code.js";
 
 /** Source of the changes read from a link. */
 const LINK = "link";
@@ -123,11 +125,7 @@ function start(wasm) {
   });
   const traffic = setupTraffic({ model, words, limits });
   const mixView = setupMix({ wasm, model, presets: PRESETS.presets });
-  if (embed) {
-    document.body.classList.add("embed");
-    for (const el of document.querySelectorAll("header, footer, main > section, .workbench > section:not(.plot):not(.controls)")) el.hidden = true;
-    for (const el of document.querySelectorAll(".plot > *:not(.canvas-wrap), .controls > *:not(#sliders)")) el.hidden = true;
-  }
+  embedMode(embed, link);
 
   /** Apply a fragment pasted into this tab (a function declaration: setupLink gets it above). */
   function applyLink(hash) {
@@ -185,6 +183,22 @@ function start(wasm) {
   panelsReady.catch((e) => console.warn(`groundvib: the panels did not start (${messageOf(e)})`));
   // A handle for the end-to-end tests and the bench (scripts/bench-page.mjs).
   window.groundvibPage = pageHandle({ wasm, model, limits, redraw, plotter, backend, canvas, link, live, panelsReady });
+}
+
+/**
+ * Embed mode (`embed`): only the plot and the listed sliders, the frame's height posted to the
+ * host page (web/share/embed-frame.js); otherwise the page's "Copy embed code" (`link`: the
+ * link writer).
+ */
+function embedMode(embed, link) {
+  if (!embed) {
+    setupEmbedCode({ link, sliders: SLIDERS });
+    return;
+  }
+  document.body.classList.add("embed");
+  for (const el of document.querySelectorAll("header, footer, main > section, .workbench > section:not(.plot):not(.controls)")) el.hidden = true;
+  for (const el of document.querySelectorAll(".plot > *:not(.canvas-wrap), .controls > *:not(#sliders)")) el.hidden = true;
+  setupEmbedFrame(); // nothing when the page is not framed
 }
 
 /**

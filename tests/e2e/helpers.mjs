@@ -84,17 +84,19 @@ export async function waitReady(page) {
 
 /**
  * Open the built page; resolves to {page, consoleErrors, consoleWarnings, offOrigin, failed,
- * cspViolations(), open(path), url, context, close()} once the first curve is drawn.
+ * cspViolations(), open(path), allowOrigin(origin), url, context, close()} once the first curve is drawn.
  * Options: `size` ("desktop" or "phone", default VIEWPORT), `width`/`height` (CSS px, instead
  * of the size's), `root` (default dist/), `prefix` (serve under a sub-path), `path` (appended to the
  * served URL: "?embed=1", "#v=25", "example.html"), `ready` (wait for the explorer's first
- * curve; false for pages other than the explorer), `bypassCSP` (for injecting test scripts). `open(path, {ready})` opens another page
- * in the same browser, with the same bookkeeping.
+ * curve; false for pages other than the explorer), `bypassCSP` (for injecting test scripts),
+ * `headers` (extra response headers, tests/e2e/server.mjs). `open(path, {ready})` opens
+ * another page in the same browser, with the same bookkeeping (an absolute URL: a page of
+ * another origin, e.g. a host page served by a second server).
  */
-export async function openPage({ size = VIEWPORT, width, height, root = `${ROOT}dist`, prefix = "/", path = "", ready = true, bypassCSP = false } = {}) {
+export async function openPage({ size = VIEWPORT, width, height, root = `${ROOT}dist`, prefix = "/", path = "", ready = true, bypassCSP = false, headers = {} } = {}) {
   const s = SIZES[size];
   await mkdir(OUT, { recursive: true });
-  const server = await serve(root, { prefix });
+  const server = await serve(root, { prefix, headers });
   const browser = await chromium.launch({
     executablePath: process.env.CHROMIUM || "/usr/bin/chromium",
     headless: true,
@@ -117,6 +119,7 @@ export async function openPage({ size = VIEWPORT, width, height, root = `${ROOT}
     bypassCSP,
   });
   const origin = new URL(server.url).origin;
+  const origins = [origin]; // the origins a request may go to (allowOrigin adds one)
   const consoleErrors = [];
   const consoleWarnings = [];
   const offOrigin = [];
@@ -131,13 +134,13 @@ export async function openPage({ size = VIEWPORT, width, height, root = `${ROOT}
     page.on("pageerror", (e) => consoleErrors.push(`pageerror: ${e.message}`));
     page.on("request", (r) => {
       const u = r.url();
-      if (!u.startsWith(origin) && !u.startsWith("data:") && !u.startsWith("blob:")) offOrigin.push(u);
+      if (!origins.some((o) => u.startsWith(`${o}/`)) && !u.startsWith("data:") && !u.startsWith("blob:")) offOrigin.push(u);
     });
     page.on("requestfailed", (r) => failed.push(r.url()));
     page.on("response", (r) => {
       if (r.status() >= 400) failed.push(`${r.status()} ${r.url()}`);
     });
-    await page.goto(server.url + p);
+    await page.goto(/^https?:/.test(p) ? p : server.url + p); // an absolute URL: another origin's page
     if (wait) await waitReady(page);
     return page;
   }
@@ -151,6 +154,8 @@ export async function openPage({ size = VIEWPORT, width, height, root = `${ROOT}
     consoleWarnings,
     offOrigin,
     failed,
+    /** Count requests to `o` (an origin: "http://127.0.0.1:1234") as on the page's origins. */
+    allowOrigin: (o) => origins.push(o),
     /** The CSP violations reported so far in `p` (default: the first page). */
     cspViolations: (p = page) => p.evaluate(() => window.__cspViolations),
     close: async () => {

@@ -17,9 +17,12 @@ const TYPES = {
 /**
  * Serve `root` on 127.0.0.1 at a free port; resolves to {url, close}. With `prefix` (e.g.
  * "/sub/path/") the files are served under that path only (anything else is a 404), as from
- * a sub-path of a static host; `url` then ends with the prefix.
+ * a sub-path of a static host; `url` then ends with the prefix. `headers`: extra response
+ * headers of every file found (e.g. the CORS header that docs/guide-embed.md documents), or a
+ * function of the file's path in the site returning them. Each served server is its own
+ * origin (its own port): two servers are two origins, as for the embedding tests.
  */
-export function serve(root, { prefix = "/" } = {}) {
+export function serve(root, { prefix = "/", headers = {} } = {}) {
   const base = resolve(root);
   const pre = prefix.endsWith("/") ? prefix : `${prefix}/`;
   const server = createServer(async (req, res) => {
@@ -37,7 +40,8 @@ export function serve(root, { prefix = "/" } = {}) {
       }
       if ((await stat(file).catch(() => null))?.isDirectory()) file = join(file, "index.html");
       const body = await readFile(file);
-      res.writeHead(200, { "content-type": TYPES[extname(file)] || "application/octet-stream" });
+      const extra = typeof headers === "function" ? headers(path) : headers;
+      res.writeHead(200, { "content-type": TYPES[extname(file)] || "application/octet-stream", ...extra });
       res.end(body);
     } catch {
       res.writeHead(404).end("not found");
