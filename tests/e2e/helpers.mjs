@@ -207,13 +207,14 @@ export function distinctColours(page, id) {
 /**
  * Two animation frames, then until the page has drawn everything asked for: the curve is
  * computed in the page's workers and the panels are drawn in theirs, so a drawing may take
- * longer than a frame (window.groundvibPage.idle(); pages without it, e.g. the JS API's
- * example, draw on their own thread).
+ * longer than a frame (window.groundvibPage.idle(); the JS API's example page: its view's
+ * idle(), as its curves are computed in workers too).
  */
 export async function settle(page) {
   await page.evaluate(async () => {
     await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
     if (window.groundvibPage) await window.groundvibPage.idle();
+    if (window.groundvibView && window.groundvibView.idle) await window.groundvibView.idle(); // the JS API's example
   });
 }
 

@@ -316,7 +316,7 @@ test("the JS API: railway option, getRailway/setRailway with named errors, summa
   await p.waitForFunction(() => window.groundvibView);
   const r = await p.evaluate(async () => {
     const view = window.groundvibView;
-    const frame = () => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok)));
+    const frame = () => view.idle(); // every change asked for is drawn (computed in the workers)
     const out = { road: view.getSummary().mode, railwayBefore: view.getRailway() };
     const events = [];
     const off = view.on("change", (e) => events.push(e.railway));

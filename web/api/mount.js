@@ -1,7 +1,10 @@
 // groundvib JS API: put the live ground-PSD plot, with a few sliders, on any page that loads
-// this module (served next to the wasm module, e.g. from the explorer's dist/).
+// this module (served next to the wasm module, e.g. from the explorer's dist/, or bundled from
+// the npm package: docs/guide-embed.md). The curves are computed in the page's pool of workers
+// (web/core/pool.js, the explorer's own), so that moving a slider leaves the host page's thread
+// free; the page's thread only draws them.
 //
-//   import { mount } from "./api.js";
+//   import { mount, version } from "./api.js";
 //   const view = await mount(document.getElementById("here"), {
 //     params: { v: 25, a: 40 },          // any canonical keys of specs(); the rest: defaults
 //     controls: ["v", "a"],              // sliders to show (keys of SLIDERS), default none
@@ -11,60 +14,155 @@
 //     railway: null,                     // or {track: "fra4", cars: 8, car_m: 25, bogie_m: 19,
 //                                        //  axle_m: 2.56, trains_per_hour: 10, wheelset_ratio:
 //                                        //  0.2266} (missing fields: these defaults): railway mode
-//     onChange: ({ params, railway, curve }) => {},
+//     mix: null,                         // a vehicle mix as the link writes it, "car:1200:2,
+//                                        //  truck:150:5", or [{preset, flow_per_hour, axles}]
+//     criteria: [],                      // the criteria's ids, as the link's criteria=
+//     keys: { v: "25", mix: "car:1200:2" },  // the link's keys (web/api/keys.js), over the above
+//     base: undefined,                   // the URL of the explorer's files (wasm, workers);
+//                                        //  by default where this module is; set it when the
+//                                        //  module is bundled into another script
+//     onChange: ({ params, railway, mix, curve }) => {},
 //   });
+//   version;                             // "0.1.0": the crates' version (also view.version)
 //   view.getParams();                    // the complete parameter object last drawn
 //   view.setParams({ a: 60 });           // validated; throws an Error with `key` when bad
+//   view.set({ v: 30, mix: "car:1200:2", criteria: "..." });  // any of the link's keys
+//                                        //  (web/api/keys.js): an Error with `key` when bad
 //   view.getRailway();                   // the complete railway object, or null on the road
 //   view.setRailway({ tph... } | null);  // railway mode (validated with the parameters: an
 //                                        // Error with key "railway.<field>"), null: road
+//   view.getMix(); view.getCriteria();   // the mix's streams (or null), the criteria's ids
 //   view.getSummary();                   // {mode, rms, peaks, track_label, line_spacing_hz, ...}
 //   view.getCurve();                     // {frequency_hz: [...], psd: [...], unit}
-//   const off = view.on("change", fn);   // after each redraw caused by a parameter change
+//   view.idle();                         // a promise: every change asked for is drawn
+//   const off = view.on("change", fn);   // after each redraw caused by a change
 //   view.destroy();                      // remove the plot and the listeners
 //
-// `mount` resolves once the first curve is drawn. The module styles its own elements through
-// the CSSOM (allowed by a style-src 'self' Content-Security-Policy); no stylesheet is needed.
-import { loadWasm } from "../core/wasm.js";
+// `mount` resolves once the first curve is drawn. While it loads, `element` says so; if the
+// explorer's files cannot be loaded (e.g. a server of another origin without the CORS header)
+// the element says why, in words, and the promise rejects with that Error. The module styles
+// its own elements through the CSSOM (allowed by a style-src 'self' Content-Security-Policy);
+// no stylesheet is needed.
+import { coreModule, loadWasm } from "../core/wasm.js";
+import { createPool, poolSize } from "../core/pool.js";
+import { explorerBackend } from "../core/backend.js";
+import { messageOf } from "../core/format.js";
 import { SLIDERS, sliderRow } from "../controls/slider.js";
 import { pixelRatio } from "../core/limits.js";
 import { plainCurve } from "../core/scene.js";
+import { mixParts } from "../link/mix.js";
+import { checkMix, keyError, linkContext, readKeys } from "./keys.js";
+import { VERSION } from "./version.js";
 
 export { SLIDERS };
+/** The version of groundvib this module is (the crates' workspace version). */
+export const version = VERSION;
 
 let mounts = 0;
+/** The started core module and worker pool, per site (base URL). */
+const engines = new Map();
 
-function keyError(message, key) {
-  const e = new Error(message);
-  e.key = key;
-  return e;
+/** The Error, in words, of files that could not be loaded from `base`. */
+function loadError(base, e) {
+  const where = `${base.origin}${base.pathname}`;
+  const cross = typeof location !== "undefined" && base.origin !== location.origin;
+  const why = cross
+    ? `its server must let this page load them (the header Access-Control-Allow-Origin), and this page's Content-Security-Policy must allow ${base.origin} in script-src and connect-src`
+    : "check that the explorer's files are served there";
+  return keyError(`The plot could not load its files from ${where} (${messageOf(e)}): ${why}.`, "load");
 }
 
-/** Mount a plot (and sliders) in `element`; resolves to the view object described above. */
-export async function mount(element, options = {}) {
-  if (!(element instanceof Element)) throw new TypeError("mount: the first argument must be a DOM element");
-  const wasm = await loadWasm();
-  const specs = new Map(wasm.specs().map((s) => [s.key, s]));
-  const limits = wasm.limits();
-  const controls = options.controls || [];
-  for (const key of controls) {
-    if (!SLIDERS.some((s) => s.key === key)) {
-      throw keyError(`mount: \`${key}\` is not a slider; choose from ${SLIDERS.map((s) => s.key).join(", ")}`, key);
-    }
+/** The core module and a pool of compute workers for the site at `base`, started once. */
+function engine(base) {
+  if (!engines.has(base.href)) {
+    const started = (async () => {
+      let wasm;
+      try {
+        wasm = await loadWasm(new URL("groundvib-wasm_bg.wasm", base));
+      } catch (e) {
+        throw loadError(base, e);
+      }
+      let pool = null;
+      if (typeof Worker === "function") {
+        try {
+          pool = createPool(coreModule(), poolSize(), { url: new URL("core/compute-worker.js", base) });
+          await pool.ready;
+        } catch (e) {
+          console.warn(`groundvib: no compute workers (${messageOf(e)}); the plot is computed on the page's thread`);
+          if (pool) pool.terminate();
+          pool = null;
+        }
+      }
+      return { ...linkContext(wasm), pool };
+    })();
+    engines.set(base.href, started);
+    started.catch(() => engines.delete(base.href)); // a later mount tries again
   }
-  let params = wasm.validate(options.params || {});
-  // Railway mode: the complete railway object (the binding checks it with the parameters).
-  let railway = options.railway ? wasm.validate_railway(params, options.railway) : null;
-  let summary = null;
-  const display = {
-    quantity: options.quantity || "acceleration",
-    spectrum: options.spectrum || "one-sided-hz",
-    db: Boolean(options.db),
-    dpr: 1,
+  return engines.get(base.href);
+}
+
+/** A list of criteria's ids (or the link's text of them) as the link's criteria= entry. */
+const criteriaText = (c) => (Array.isArray(c) ? c.join(",") : c);
+/** A mix as the link's mix= entry: its text, or the text of a list of streams. */
+const mixText = (m) => (Array.isArray(m) ? (mixParts(m)[0] || "mix=").slice(4) : m);
+
+/** The view's state at the start, from the options (each validated). */
+function initialState(options, ctx) {
+  const { wasm } = ctx;
+  const read = readKeys(
+    {
+      quantity: options.quantity,
+      spectrum: options.spectrum,
+      scale: options.db === undefined ? undefined : options.db ? "db" : "linear",
+      mix: options.mix === undefined || options.mix === null ? undefined : mixText(options.mix),
+      criteria: options.criteria === undefined ? undefined : criteriaText(options.criteria),
+    },
+    ctx,
+  );
+  const params = wasm.validate(options.params || {});
+  const state = {
+    params,
+    quantity: read.quantity || "acceleration",
+    spectrum: read.spectrum || "one-sided-hz",
+    db: read.scale === "db",
+    railway: options.railway ? wasm.validate_railway(params, options.railway) : null,
+    mix: read.mix || null,
+    criteria: read.criteria || [],
   };
-  const id = `gv${++mounts}`;
-  const root = document.createElement("div");
-  root.className = "gv-mount";
+  if (state.mix) checkMix(state.mix, params, wasm);
+  // the link's keys (the element's attributes) over the options
+  return options.keys ? stateWithKeys(state, options.keys, ctx) : state;
+}
+
+/**
+ * The state after the link's `keys` (web/api/keys.js) over `state` (or over the defaults,
+ * with `fresh`); throws an Error with `key` when one is bad.
+ */
+export function stateWithKeys(state, keys, ctx, fresh = false) {
+  const { wasm } = ctx;
+  const read = readKeys(keys, ctx);
+  const base = fresh ? { params: {}, quantity: "acceleration", spectrum: "one-sided-hz", db: false, railway: null, mix: null, criteria: [] } : state;
+  const params = wasm.validate({ ...base.params, ...read.params });
+  const railFields = Object.keys(read.railway).length > 0;
+  let railway = base.railway;
+  if (read.mode === "road") railway = null;
+  else if (read.mode === "rail" || railFields) railway = { ...(railway || ctx.railDefaults), ...read.railway };
+  if (railway) railway = wasm.validate_railway(params, railway);
+  const mix = "mix" in read ? read.mix : base.mix;
+  if (mix) checkMix(mix, params, wasm);
+  return {
+    params,
+    quantity: read.quantity || base.quantity,
+    spectrum: read.spectrum || base.spectrum,
+    db: read.scale ? read.scale === "db" : base.db,
+    railway,
+    mix,
+    criteria: read.criteria || base.criteria,
+  };
+}
+
+/** The plot's box and canvas, styled through the CSSOM, in `root`. */
+function plotBox(root) {
   const wrap = document.createElement("div");
   wrap.style.position = "relative";
   wrap.style.width = "100%";
@@ -79,19 +177,15 @@ export async function mount(element, options = {}) {
   canvas.style.height = "100%";
   wrap.appendChild(canvas);
   root.appendChild(wrap);
+  return canvas;
+}
 
+/** The slider rows of `controls` in `root`; `onInput(key, x)`. Returns Map key -> row. */
+function sliderRows(root, controls, ctx, id, onInput) {
+  const specs = new Map(ctx.wasm.specs().map((s) => [s.key, s]));
   const sliders = new Map();
   for (const key of controls) {
-    const s = sliderRow(SLIDERS.find((x) => x.key === key), specs.get(key), {
-      id: `${id}-${key}`,
-      onInput: (x) => {
-        try {
-          setParams({ [key]: x });
-        } catch {
-          /* a slider stays in range */
-        }
-      },
-    });
+    const s = sliderRow(SLIDERS.find((x) => x.key === key), specs.get(key), { id: `${id}-${key}`, onInput: (x) => onInput(key, x) });
     s.row.style.margin = "0.4rem 0";
     s.range.dataset.key = key;
     s.range.style.display = "block";
@@ -99,79 +193,180 @@ export async function mount(element, options = {}) {
     root.appendChild(s.row);
     sliders.set(key, s);
   }
-  element.appendChild(root);
+  return sliders;
+}
 
-  const listeners = new Set();
-  if (typeof options.onChange === "function") listeners.add(options.onChange);
-  let layout = null; // the last drawing's (wasm render: stateless over its scene)
-  let box = null;
-  let frame = 0;
-  let changed = false;
-  let destroyed = false;
+/** The line that says the plot is loading, or why it could not start, in `element`. */
+function statusLine(element) {
+  const p = document.createElement("p");
+  p.className = "gv-status";
+  p.textContent = "Loading the plot…";
+  p.setAttribute("role", "status");
+  element.appendChild(p);
+  return {
+    fail(e) {
+      p.textContent = messageOf(e);
+      p.setAttribute("role", "alert");
+    },
+    done: () => p.remove(),
+  };
+}
 
-  function syncSliders() {
-    for (const [key, s] of sliders) s.show(params[key]);
+/** Mount a plot (and sliders) in `element`; resolves to the view object described above. */
+export async function mount(element, options = {}) {
+  if (!(element instanceof Element)) throw new TypeError("mount: the first argument must be a DOM element");
+  const controls = options.controls || [];
+  for (const key of controls) {
+    if (!SLIDERS.some((s) => s.key === key)) {
+      throw keyError(`mount: \`${key}\` is not a slider; choose from ${SLIDERS.map((s) => s.key).join(", ")}`, key);
+    }
   }
+  const status = statusLine(element);
+  let ctx;
+  try {
+    const base = new URL(options.base || new URL("../", import.meta.url), typeof location !== "undefined" ? location.href : undefined);
+    ctx = await engine(base);
+  } catch (e) {
+    status.fail(e);
+    throw e;
+  }
+  status.done();
+  return startView(element, options, controls, ctx);
+}
 
-  function draw() {
-    frame = 0;
-    if (destroyed) return;
-    const dpr = window.devicePixelRatio || 1;
+/**
+ * The drawing loop of a view: computes in the pool, draws on `canvas`. `current()`: {state,
+ * n} (the view's state and its change count); `emit(layout, state, n)` after each drawing.
+ * One drawing at a time: a change asked for while one is computed is drawn after it.
+ */
+function drawLoop(canvas, ctx, current, emit) {
+  const backend = explorerBackend({ wasm: ctx.wasm, canvas, pool: ctx.pool });
+  let box = null;
+  let busy = null;
+  let again = false;
+  let layout = null;
+  let stopped = false;
+  async function once() {
+    const { state: s, n } = current();
+    const dpr = pixelRatio(ctx.limits);
+    const state = { ...s, mode: s.railway ? "rail" : "road", pins: [], receivers: [], stations: [], record: null, band: null };
+    const result = await backend.compute({ state, points: ctx.limits.axis.points, dpr });
+    if (stopped) return;
+    const ratio = window.devicePixelRatio || 1;
     if (!box) {
       const r = canvas.getBoundingClientRect();
       box = [r.width, r.height];
     }
-    canvas.width = Math.max(1, Math.round(box[0] * dpr));
-    canvas.height = Math.max(1, Math.round(box[1] * dpr));
-    display.dpr = pixelRatio(limits);
-    layout = wasm.render(canvas, { params, options: { ...display, railway } });
-    summary = layout.summary;
-    if (changed) {
-      changed = false;
-      const event = { params: { ...params }, railway: railway && { ...railway }, curve: plainCurve(layout.curve) };
-      for (const fn of listeners) fn(event);
-    }
+    canvas.width = Math.max(1, Math.round(box[0] * ratio));
+    canvas.height = Math.max(1, Math.round(box[1] * ratio));
+    backend.draw(result, { dpr });
+    layout = result.layout;
+    emit(layout, s, n);
   }
-  function schedule() {
-    if (!frame && !destroyed) frame = requestAnimationFrame(draw);
+  async function pump() {
+    do {
+      again = false;
+      try {
+        await once();
+      } catch (e) {
+        console.warn(`groundvib: the plot was not redrawn (${messageOf(e)})`);
+      }
+    } while (again && !stopped);
+    busy = null;
   }
+  const request = () => {
+    if (stopped) return Promise.resolve();
+    if (busy) again = true;
+    else busy = pump();
+    return busy;
+  };
   const resize = new ResizeObserver((entries) => {
     for (const e of entries) {
       const b = e.borderBoxSize && e.borderBoxSize[0];
       box = b ? [b.inlineSize, b.blockSize] : [e.contentRect.width, e.contentRect.height];
     }
-    schedule();
+    if (layout) request();
   });
   resize.observe(canvas);
+  return {
+    request,
+    idle: async () => {
+      while (busy) await busy;
+    },
+    layout: () => layout,
+    stop() {
+      stopped = true;
+      resize.disconnect();
+    },
+  };
+}
 
+/** The view of a mounted plot (after its engine started). */
+async function startView(element, options, controls, ctx) {
+  let state = initialState(options, ctx);
+  const root = document.createElement("div");
+  root.className = "gv-mount";
+  const canvas = plotBox(root);
+  const sliders = sliderRows(root, controls, ctx, `gv${++mounts}`, (key, x) => {
+    try {
+      setParams({ [key]: x });
+    } catch {
+      /* a slider stays in range */
+    }
+  });
+  element.appendChild(root);
+
+  const listeners = new Set();
+  if (typeof options.onChange === "function") listeners.add(options.onChange);
+  let changes = 0; // how many changes were asked for
+  let told = 0; // the change count of the last drawing the listeners heard of
+  let destroyed = false;
+  const loop = drawLoop(canvas, ctx, () => ({ state, n: changes }), (layout, drawn, n) => {
+    if (n <= told) return;
+    told = n;
+    const event = { params: { ...drawn.params }, railway: drawn.railway && { ...drawn.railway }, mix: drawn.mix, curve: plainCurve(layout.curve) };
+    for (const fn of listeners) fn(event);
+  });
+  const live = (what) => {
+    if (destroyed) throw new Error(`${what}: the view was destroyed`);
+  };
+  function apply(next) {
+    state = next;
+    for (const [key, s] of sliders) s.show(state.params[key]);
+    changes += 1;
+    loop.request();
+  }
   function setParams(values) {
-    if (destroyed) throw new Error("setParams: the view was destroyed");
-    const next = wasm.validate({ ...params, ...values }); // throws an Error naming the key
-    if (railway) wasm.validate_railway(next, railway); // e.g. a speed at which the trains overlap
-    params = next;
-    syncSliders();
-    changed = true;
-    schedule();
+    live("setParams");
+    const params = ctx.wasm.validate({ ...state.params, ...values }); // throws an Error naming the key
+    if (state.railway) ctx.wasm.validate_railway(params, state.railway); // e.g. a speed at which the trains overlap
+    if (state.mix) checkMix(state.mix, params, ctx.wasm);
+    apply({ ...state, params });
   }
-
   function setRailway(value) {
-    if (destroyed) throw new Error("setRailway: the view was destroyed");
-    railway = value ? wasm.validate_railway(params, { ...(railway || {}), ...value }) : null;
-    changed = true;
-    schedule();
+    live("setRailway");
+    const railway = value ? ctx.wasm.validate_railway(state.params, { ...(state.railway || {}), ...value }) : null;
+    apply({ ...state, railway });
   }
-
-  syncSliders();
-  draw();
+  for (const [key, s] of sliders) s.show(state.params[key]);
+  await loop.request();
 
   return {
     element: root,
-    getParams: () => ({ ...params }),
+    version: VERSION,
+    getParams: () => ({ ...state.params }),
     setParams,
-    getRailway: () => (railway ? { ...railway } : null),
+    set(keys, { fresh = false } = {}) {
+      live("set");
+      apply(stateWithKeys(state, keys, ctx, fresh));
+    },
+    getRailway: () => (state.railway ? { ...state.railway } : null),
     setRailway,
-    getSummary: () => summary,
-    getCurve: () => (layout ? plainCurve(layout.curve) : null),
+    getMix: () => (state.mix ? state.mix.map((s) => ({ ...s })) : null),
+    getCriteria: () => [...state.criteria],
+    getSummary: () => (loop.layout() ? loop.layout().summary : null),
+    getCurve: () => (loop.layout() ? plainCurve(loop.layout().curve) : null),
+    idle: () => loop.idle(),
     on(name, fn) {
       if (name !== "change") throw new Error(`on: unknown event \`${name}\` (only "change")`);
       listeners.add(fn);
@@ -179,8 +374,7 @@ export async function mount(element, options = {}) {
     },
     destroy() {
       destroyed = true;
-      if (frame) cancelAnimationFrame(frame);
-      resize.disconnect();
+      loop.stop();
       listeners.clear();
       root.remove();
     },

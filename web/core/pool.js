@@ -62,10 +62,10 @@ export function split(plan, n, cost) {
  * converged}] per plan item> (with `draw` = {scene, size, cached}: the plot worker draws the
  * scene from the blocks and the `cached` curves of other items, and the promise is of {results
  * (every curve drawn), layout, start, end}, `start`/`end` the drawing's, on the shared clock),
- * timing(), terminate()}.
+ * timing(), terminate()}. `url`: the compute worker's script (by default the one beside this
+ * module; the JS API passes the one of the site it loads from).
  */
-export function createPool(module, size, { plotter = null } = {}) {
-  const url = new URL("./compute-worker.js", import.meta.url);
+export function createPool(module, size, { plotter = null, url = new URL("./compute-worker.js", import.meta.url) } = {}) {
   const workers = Array.from({ length: size }, () => startWorker(url));
   const channels = plotter ? workers.map(() => new MessageChannel()) : [];
   const ready = Promise.all(

@@ -25,11 +25,15 @@ async function compile(url) {
   return WebAssembly.compile(await response.arrayBuffer());
 }
 
-/** Resolves to the wasm bindings (`plan()`, `draw()`, `specs()`, `compute_curve()`, ...), started once. */
-export function loadWasm() {
+/**
+ * Resolves to the wasm bindings (`plan()`, `draw()`, `specs()`, `compute_curve()`, ...), started
+ * once. `url`: the wasm module's (by default the one at the site's root, beside this folder;
+ * the JS API passes the one of the site it loads from); only the first call's is used.
+ */
+export function loadWasm(url = new URL("../groundvib-wasm_bg.wasm", import.meta.url)) {
   if (!ready) {
     ready = (async () => {
-      compiled = await compile(new URL("../groundvib-wasm_bg.wasm", import.meta.url));
+      compiled = await compile(url);
       await init({ module_or_path: compiled });
       return bindings;
     })();

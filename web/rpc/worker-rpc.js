@@ -17,12 +17,25 @@ export function errorOf(e) {
 }
 
 /**
+ * The script to start a worker from for `url`: itself on this page's origin; for a script of
+ * another origin (the JS API and the element loaded from the explorer's server by a host
+ * page), a module of this page's own (a blob: URL) that imports it, since a worker's script
+ * must be of the page's origin while its imports may come from another (served with
+ * Access-Control-Allow-Origin; the host's CSP then needs worker-src blob: and that origin (a module worker's imports are checked as its script), docs/guide-embed.md).
+ */
+function workerScript(url) {
+  const u = new URL(url, location.href);
+  if (u.origin === location.origin) return u;
+  return URL.createObjectURL(new Blob([`import ${JSON.stringify(u.href)};\n`], { type: "text/javascript" }));
+}
+
+/**
  * Start the module worker at `url` (relative to this file). Returns {call, post, stopped(),
  * busy(), idle(), terminate(), onProgress}: `busy()` is the number of calls not
  * answered yet, `idle()` a promise that resolves when there are none.
  */
 export function startWorker(url) {
-  const worker = new Worker(url, { type: "module" });
+  const worker = new Worker(workerScript(url), { type: "module" });
   let next = 0;
   const pending = new Map(); // id -> {resolve, reject, onProgress}
   let waiters = [];
