@@ -13,17 +13,19 @@ import assert from "node:assert/strict";
 import { mkdir, writeFile } from "node:fs/promises";
 import { OUT, ROOT, figurePath, openPage } from "./helpers.mjs";
 import { serve } from "./server.mjs";
+import { headersOf, snippet } from "./guide-snippets.mjs";
 
 let session, host, explorer, hostDir;
 
-/** The explorer's header of docs/guide-embed.md. */
-const CORS = { "access-control-allow-origin": "*" };
+/** The explorer's headers: the guide's _headers file. */
+let CORS;
 
-/** The host page's CSP of docs/guide-embed.md, for the explorer at `origin`. */
-const hostCsp = (origin) =>
-  `default-src 'self'; script-src 'self' ${origin} 'wasm-unsafe-eval'; connect-src 'self' ${origin}; worker-src blob: ${origin}; style-src 'self'; img-src 'self' data:; object-src 'none'; base-uri 'none'`;
+/** The host page's CSP: the guide's, for the explorer at `url`. */
+const hostCsp = (url) => snippet("host-csp", url);
 
 before(async () => {
+  CORS = headersOf(await snippet("_headers"));
+  assert.equal(CORS["access-control-allow-origin"], "*");
   session = await openPage({ headers: CORS, path: "example.html", ready: false });
   explorer = new URL(session.url).origin;
   hostDir = `${OUT}/embed-api-host`;
@@ -39,13 +41,12 @@ after(async () => {
 
 /** Write the host page `name`.html (its `body`, its CSP for the explorer at `at`) and its scripts. */
 async function hostPage(name, body, { at = session.url, scripts = {} } = {}) {
-  const origin = new URL(at).origin;
   for (const [file, text] of Object.entries(scripts)) await writeFile(`${hostDir}/${file}`, text);
   await writeFile(
     `${hostDir}/${name}.html`,
     `<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8">
-<meta http-equiv="Content-Security-Policy" content="${hostCsp(origin)}">
+<meta http-equiv="Content-Security-Policy" content="${await hostCsp(at)}">
 <meta name="viewport" content="width=device-width, initial-scale=1">
 <title>A tram line: the ground vibration</title><link rel="icon" href="data:,">
 </head><body><main><h1>The new tram line</h1>
@@ -87,18 +88,14 @@ async function stepRange(p, locator, n, idle) {
 }
 
 test("the element from one script tag: draws in its shadow DOM, follows its attributes, fires change", async () => {
-  const url = await hostPage(
-    "element",
-    `<script src="${session.url}groundvib.js" defer></script>
-<groundvib-plot id="plot" v="25" a="40" controls="v,a" quantity="velocity"></groundvib-plot>`,
-  );
+  const url = await hostPage("element", await snippet("element", session.url));
   const p = await session.open(url, { ready: false });
-  await p.waitForFunction(() => customElements.get("groundvib-plot") && document.getElementById("plot").view);
-  const canvas = "return document.getElementById('plot').shadowRoot.querySelector('canvas')";
+  await p.waitForFunction(() => customElements.get("groundvib-plot") && document.getElementById("tram-plot").view);
+  const canvas = "return document.getElementById('tram-plot').shadowRoot.querySelector('canvas')";
   const first = await pixels(p, canvas);
   assert.ok(first.ink > 500, `the plot is drawn (${first.ink} inked pixels)`);
   const r = await p.evaluate(() => {
-    const el = document.getElementById("plot");
+    const el = document.getElementById("tram-plot");
     return {
       version: el.version,
       params: el.getParams(),
@@ -115,17 +112,17 @@ test("the element from one script tag: draws in its shadow DOM, follows its attr
   assert.match(r.unit, /\(m\/s\)\^2\/Hz/, "quantity=velocity");
   // an attribute changes: the plot follows, a change event says so
   const event = await p.evaluate(async () => {
-    const el = document.getElementById("plot");
+    const el = document.getElementById("tram-plot");
     const got = new Promise((ok) => el.addEventListener("change", (e) => ok(e.detail.params.a), { once: true }));
     el.setAttribute("a", "100");
     return got;
   });
   assert.equal(event, 100);
-  await p.evaluate(() => document.getElementById("plot").idle());
+  await p.evaluate(() => document.getElementById("tram-plot").idle());
   assert.notEqual((await pixels(p, canvas)).hash, first.hash, "the plot is redrawn");
   // the link's mix and railway keys, as attributes
   const mixed = await p.evaluate(async () => {
-    const el = document.getElementById("plot");
+    const el = document.getElementById("tram-plot");
     el.setAttribute("mix", "car:1200:2,truck:150:5");
     await new Promise((ok) => el.addEventListener("change", ok, { once: true }));
     const mix = el.getMix();
@@ -169,27 +166,15 @@ test("a bad attribute is said in the element, in words; a bad change keeps the l
   await p.close();
 });
 
-const MOUNT_JS = (at) => `// the host's own script (docs/guide-embed.md, "The JS API")
-import { mount, version } from "${at}api.js";
-const status = document.getElementById("status");
-mount(document.getElementById("here"), { params: { v: 25, a: 40 }, controls: ["v", "a"] }).then(
-  (view) => {
-    window.groundvibView = view;
-    status.textContent = "groundvib " + version + " drawn";
-  },
-  (e) => {
-    status.textContent = "not drawn: " + e.message;
-  },
-);
-`;
+/** The host's own script: the guide's mount snippet, for the explorer at `at`. */
+const mountJs = (at) => snippet("mount", at);
 
 test("mount from another origin: draws, setParams redraws, a bad key throws with key, no long task while the sliders move", async () => {
-  const url = await hostPage("mount", `<div id="here"></div><p id="status">Loading…</p><script type="module" src="host-mount.js"></script>`, {
-    scripts: { "host-mount.js": MOUNT_JS(session.url) },
+  const url = await hostPage("mount", `<div id="here"></div><script type="module" src="host-mount.js"></script>`, {
+    scripts: { "host-mount.js": await mountJs(session.url) },
   });
   const p = await session.open(url, { ready: false });
   await p.waitForFunction(() => window.groundvibView);
-  assert.match(await p.textContent("#status"), /^groundvib \d+\.\d+\.\d+ drawn$/);
   const canvas = "return document.querySelector('.gv-mount canvas')";
   const first = await pixels(p, canvas);
   assert.ok(first.ink > 500);
@@ -232,7 +217,10 @@ test("mount from another origin: draws, setParams redraws, a bad key throws with
   await stepRange(p, p.locator(".gv-mount input[data-key=v]"), 30, idle);
   await stepRange(p, p.locator(".gv-mount input[data-key=a]"), 30, idle);
   const long = await p.evaluate(() => window.__long);
-  await writeFile(figurePath("embed-longtask"), JSON.stringify({ steps: 60, long_tasks_ms: long, note: "mount() on a host page of another origin, each slider step drawn" }, null, 1));
+  const draws = await p.evaluate(() => performance.getEntriesByName("groundvib:draw").map((m) => m.duration).sort((a, b) => a - b));
+  const q = (f) => Math.round(draws[Math.floor(f * (draws.length - 1))] * 10) / 10;
+  const figure = { steps: 60, long_tasks_ms: long, draw_ms: { median: q(0.5), p90: q(0.9), max: q(1), samples: draws.length } };
+  await writeFile(figurePath("embed-longtask"), JSON.stringify({ ...figure, note: "mount() on a host page of another origin, each slider step drawn; draw_ms: the page's thread's drawing (groundvib:draw)" }, null, 1));
   assert.deepEqual(long.filter((d) => d > 50), [], `long tasks on the host's thread: ${long}`);
   assert.deepEqual(await session.cspViolations(p), []);
   assert.deepEqual(session.consoleErrors, []);
@@ -247,18 +235,18 @@ test("without the CORS header, the element and mount say why in the host's page"
   const scriptsOnly = await serve(`${ROOT}dist`, { headers: (path) => (path.endsWith(".js") ? CORS : {}) });
   try {
     const page = await session.context.newPage(); // its console's CORS errors are expected
-    await page.goto(await hostPage("no-cors", `<script src="${bare.url}groundvib.js" defer></script><groundvib-plot id="plot" v="25"></groundvib-plot>`, { at: bare.url }));
-    await page.waitForFunction(() => document.getElementById("plot").shadowRoot?.textContent);
-    const said = await page.evaluate(() => document.getElementById("plot").shadowRoot.textContent);
+    await page.goto(await hostPage("no-cors", await snippet("element", bare.url), { at: bare.url }));
+    await page.waitForFunction(() => document.getElementById("tram-plot").shadowRoot?.textContent);
+    const said = await page.evaluate(() => document.getElementById("tram-plot").shadowRoot.textContent);
     assert.match(said, /could not load its script/);
     assert.match(said, /Access-Control-Allow-Origin/);
     await page.goto(
-      await hostPage("no-cors-mount", `<div id="here"></div><p id="status">Loading…</p><script type="module" src="host-mount-bare.js"></script>`, {
+      await hostPage("no-cors-mount", `<div id="here"></div><script type="module" src="host-mount-bare.js"></script>`, {
         at: scriptsOnly.url,
-        scripts: { "host-mount-bare.js": MOUNT_JS(scriptsOnly.url) },
+        scripts: { "host-mount-bare.js": await mountJs(scriptsOnly.url) },
       }),
     );
-    await page.waitForFunction(() => /^not drawn/.test(document.getElementById("status").textContent));
+    await page.waitForFunction(() => document.querySelector("#here [role=alert]"));
     const inElement = await page.textContent("#here");
     assert.match(inElement, /could not load its files from .*Access-Control-Allow-Origin/);
     await page.close();

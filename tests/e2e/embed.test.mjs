@@ -9,14 +9,13 @@ import assert from "node:assert/strict";
 import { mkdir, writeFile } from "node:fs/promises";
 import { OUT, VIEWPORT, openPage, settle, waitReady } from "./helpers.mjs";
 import { serve } from "./server.mjs";
+import { headersOf, snippet } from "./guide-snippets.mjs";
 
 let session, host, hostDir;
 
-/** The headers the explorer's server sends (docs/guide-embed.md): anyone may load its files. */
-const CORS = { "access-control-allow-origin": "*" };
-
 before(async () => {
-  session = await openPage({ headers: CORS });
+  // the explorer's server sends the headers of the guide's _headers file
+  session = await openPage({ headers: headersOf(await snippet("_headers")) });
   await session.page.context().grantPermissions(["clipboard-read", "clipboard-write"], { origin: new URL(session.url).origin });
   hostDir = `${OUT}/embed-host`;
   await mkdir(hostDir, { recursive: true });
@@ -94,6 +93,12 @@ test("Copy embed code writes the iframe and the resize script for this state, an
   for (const key of ["v", "u0", "a"]) assert.equal(await inner.locator(`#${key}`).isVisible(), true, `${key} in the preview`);
   assert.equal(await inner.locator("#xi1").isVisible(), false);
   assert.deepEqual(await session.cspViolations(p), []);
+  await p.close();
+});
+
+test("the guide's iframe snippet is what Copy embed code writes", async () => {
+  const p = await session.open("index.html#v=25&a=40");
+  assert.equal(await copiedCode(p), await snippet("iframe", session.url));
   await p.close();
 });
 

@@ -12,6 +12,7 @@ import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { build } from "esbuild";
 import { ROOT, openPage } from "./helpers.mjs";
+import { snippet } from "./guide-snippets.mjs";
 
 const PKG = `${ROOT}dist-package/groundvib`;
 let scratch = null;
@@ -53,16 +54,8 @@ test("npm pack, install into a scratch host project, bundle with esbuild, serve 
   await mkdir(join(app, "src"), { recursive: true });
   await writeFile(join(app, "package.json"), JSON.stringify({ name: "tram-line-site", private: true, type: "module" }, null, 1));
   execFileSync("npm", ["install", "--offline", "--no-audit", "--no-fund", join(scratch, filename)], { cwd: app, stdio: "pipe" });
-  // the host's own script: the package's API, as the guide writes it
-  await writeFile(
-    join(app, "src", "main.js"),
-    `import { mount, version } from "groundvib/api";
-mount(document.getElementById("here"), { params: { v: 25, a: 40 }, controls: ["v", "a"], base: "/vendor/groundvib/${version}/" }).then(
-  (view) => { window.groundvibView = view; document.getElementById("status").textContent = "groundvib " + version; },
-  (e) => { document.getElementById("status").textContent = "not drawn: " + e.message; },
-);
-`,
-  );
+  // the host's own script: the guide's npm snippet, as it is
+  await writeFile(join(app, "src", "main.js"), await snippet("npm"));
   const site = join(app, "public");
   await mkdir(site, { recursive: true });
   await build({ entryPoints: [join(app, "src", "main.js")], bundle: true, format: "esm", outfile: join(site, "main.js"), absWorkingDir: app, logLevel: "warning" });
@@ -72,12 +65,12 @@ mount(document.getElementById("here"), { params: { v: 25, a: 40 }, controls: ["v
     join(site, "index.html"),
     `<!DOCTYPE html><html lang="en"><head><meta charset="utf-8"><title>Tram line</title><link rel="icon" href="data:,">
 <meta http-equiv="Content-Security-Policy" content="default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'">
-</head><body><div id="here"></div><p id="status">Loading…</p><script type="module" src="main.js"></script></body></html>`,
+</head><body><div id="here"></div><script type="module" src="main.js"></script></body></html>`,
   );
   session = await openPage({ root: site, path: "index.html", ready: false });
   const p = session.page;
-  await p.waitForFunction(() => window.groundvibView || /^not drawn/.test(document.getElementById("status").textContent));
-  assert.equal(await p.textContent("#status"), `groundvib ${version}`);
+  await p.waitForFunction(() => window.groundvibView || document.querySelector("#here [role=alert]"));
+  assert.equal(await p.evaluate(() => window.groundvibView && window.groundvibView.version), version);
   const r = await p.evaluate(async () => {
     const view = window.groundvibView;
     const before = view.getCurve().psd.slice();

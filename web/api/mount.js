@@ -252,6 +252,7 @@ function drawLoop(canvas, ctx, current, emit) {
     const state = { ...s, mode: s.railway ? "rail" : "road", pins: [], receivers: [], stations: [], record: null, band: null };
     const result = await backend.compute({ state, points: ctx.limits.axis.points, dpr });
     if (stopped) return;
+    const t0 = performance.now();
     const ratio = window.devicePixelRatio || 1;
     if (!box) {
       const r = canvas.getBoundingClientRect();
@@ -260,6 +261,7 @@ function drawLoop(canvas, ctx, current, emit) {
     canvas.width = Math.max(1, Math.round(box[0] * ratio));
     canvas.height = Math.max(1, Math.round(box[1] * ratio));
     backend.draw(result, { dpr });
+    performance.measure("groundvib:draw", { start: t0 }); // the page's thread's part (docs/performance.md)
     layout = result.layout;
     emit(layout, s, n);
   }
