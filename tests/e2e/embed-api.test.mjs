@@ -56,18 +56,20 @@ ${body}
   return `${host.url}${name}.html`;
 }
 
-/** A fingerprint of the pixels of the canvas that `find` (a function body) returns, in `p`. */
+/**
+ * A fingerprint of what a plot shows, in `p`: `find` (a function body) returns the view or the
+ * element, whose pixels() reads its plot worker's canvas.
+ */
 function pixels(p, find) {
-  return p.evaluate((f) => {
-    const c = new Function(f)();
-    const d = c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
+  return p.evaluate(async (f) => {
+    const { width, data: d } = await new Function(f)().pixels();
     let h = 0;
     let ink = 0;
     for (let i = 0; i < d.length; i += 4) {
       h = (h * 31 + d[i] * 3 + d[i + 1] * 5 + d[i + 2] * 7) >>> 0;
       if (d[i + 3] && (d[i] < 200 || d[i + 1] < 200 || d[i + 2] < 200)) ink++;
     }
-    return { hash: h, ink, width: c.width };
+    return { hash: h, ink, width };
   }, find);
 }
 
@@ -91,7 +93,7 @@ test("the element from one script tag: draws in its shadow DOM, follows its attr
   const url = await hostPage("element", await snippet("element", session.url));
   const p = await session.open(url, { ready: false });
   await p.waitForFunction(() => customElements.get("groundvib-plot") && document.getElementById("tram-plot").view);
-  const canvas = "return document.getElementById('tram-plot').shadowRoot.querySelector('canvas')";
+  const canvas = "return document.getElementById('tram-plot')";
   const first = await pixels(p, canvas);
   assert.ok(first.ink > 500, `the plot is drawn (${first.ink} inked pixels)`);
   const r = await p.evaluate(() => {
@@ -175,9 +177,18 @@ test("mount from another origin: draws, setParams redraws, a bad key throws with
   });
   const p = await session.open(url, { ready: false });
   await p.waitForFunction(() => window.groundvibView);
-  const canvas = "return document.querySelector('.gv-mount canvas')";
+  const canvas = "return window.groundvibView";
   const first = await pixels(p, canvas);
   assert.ok(first.ink > 500);
+  const handed = await p.evaluate(() => {
+    try {
+      document.querySelector(".gv-mount canvas").getContext("2d");
+      return false;
+    } catch {
+      return true; // the canvas was handed to the plot worker (transferControlToOffscreen)
+    }
+  });
+  assert.ok(handed, "the plot worker paints the plot, not the host's thread");
   const r = await p.evaluate(async () => {
     const view = window.groundvibView;
     view.setParams({ a: 100 });

@@ -8,7 +8,7 @@
 // this module is). A bad attribute is said in the element, in words. The plot is mount()'s
 // (web/api/mount.js), in the element's shadow DOM, so that the host page's styles and its
 // own do not meet. The element has the view's methods (getParams, setParams, set, getRailway,
-// setRailway, getMix, getCriteria, getSummary, getCurve, idle) and `version`, `view` (null
+// setRailway, getMix, getCriteria, getSummary, getCurve, idle, pixels) and `version`, `view` (null
 // until drawn) and `ready` (a promise of the view); it fires `change` (a CustomEvent whose
 // `detail` is mount's change event) after each redraw caused by a change.
 import { mount } from "./mount.js";
@@ -19,7 +19,7 @@ import { messageOf } from "../core/format.js";
 const NOT_KEYS = new Set(["controls", "base", "id", "class", "style", "title", "lang", "dir", "hidden", "slot", "tabindex", "part", "role", "is", "nonce"]);
 
 /** The view's methods that the element has too. */
-const METHODS = ["getParams", "setParams", "set", "getRailway", "setRailway", "getMix", "getCriteria", "getSummary", "getCurve", "idle"];
+const METHODS = ["getParams", "setParams", "set", "getRailway", "setRailway", "getMix", "getCriteria", "getSummary", "getCurve", "idle", "pixels"];
 
 /** The element's own style sheet (a constructed sheet: no inline style for a host's CSP). */
 function sheet() {

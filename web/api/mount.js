@@ -1,8 +1,8 @@
 // groundvib JS API: put the live ground-PSD plot, with a few sliders, on any page that loads
 // this module (served next to the wasm module, e.g. from the explorer's dist/, or bundled from
 // the npm package: docs/guide-embed.md). The curves are computed in the page's pool of workers
-// (web/core/pool.js, the explorer's own), so that moving a slider leaves the host page's thread
-// free; the page's thread only draws them.
+// (web/core/pool.js, the explorer's own) and drawn by a plot worker of each view's (web/plot/),
+// so that moving a slider leaves the host page's thread free.
 //
 //   import { mount, version } from "./api.js";
 //   const view = await mount(document.getElementById("here"), {
@@ -35,6 +35,8 @@
 //   view.getSummary();                   // {mode, rms, peaks, track_label, line_spacing_hz, ...}
 //   view.getCurve();                     // {frequency_hz: [...], psd: [...], unit}
 //   view.idle();                         // a promise: every change asked for is drawn
+//   view.pixels();                       // a promise of what the plot shows: {width, height,
+//                                        //  data (RGBA)}, for a screenshot or a test
 //   const off = view.on("change", fn);   // after each redraw caused by a change
 //   view.destroy();                      // remove the plot and the listeners
 //
@@ -45,11 +47,12 @@
 // no stylesheet is needed.
 import { coreModule, loadWasm } from "../core/wasm.js";
 import { createPool, poolSize } from "../core/pool.js";
-import { explorerBackend } from "../core/backend.js";
+import { plotWorkerPossible, startPlotter } from "../plot/plotter.js";
+import { startWorker } from "../rpc/worker-rpc.js";
 import { messageOf } from "../core/format.js";
 import { SLIDERS, sliderRow } from "../controls/slider.js";
 import { pixelRatio } from "../core/limits.js";
-import { plainCurve } from "../core/scene.js";
+import { planOf, plainCurve, sceneOf } from "../core/scene.js";
 import { mixParts } from "../link/mix.js";
 import { checkMix, keyError, linkContext, readKeys } from "./keys.js";
 import { VERSION } from "./version.js";
@@ -93,7 +96,7 @@ function engine(base) {
           pool = null;
         }
       }
-      return { ...linkContext(wasm), pool };
+      return { ...linkContext(wasm), pool, base };
     })();
     engines.set(base.href, started);
     started.catch(() => engines.delete(base.href)); // a later mount tries again
@@ -161,7 +164,7 @@ export function stateWithKeys(state, keys, ctx, fresh = false) {
   };
 }
 
-/** The plot's box and canvas, styled through the CSSOM, in `root`. */
+/** The plot's box and canvas ({wrap, canvas}), styled through the CSSOM, in `root`. */
 function plotBox(root) {
   const wrap = document.createElement("div");
   wrap.style.position = "relative";
@@ -177,7 +180,7 @@ function plotBox(root) {
   canvas.style.height = "100%";
   wrap.appendChild(canvas);
   root.appendChild(wrap);
-  return canvas;
+  return { wrap, canvas };
 }
 
 /** The slider rows of `controls` in `root`; `onInput(key, x)`. Returns Map key -> row. */
@@ -235,35 +238,96 @@ export async function mount(element, options = {}) {
 }
 
 /**
- * The drawing loop of a view: computes in the pool, draws on `canvas`. `current()`: {state,
- * n} (the view's state and its change count); `emit(layout, state, n)` after each drawing.
- * One drawing at a time: a change asked for while one is computed is drawn after it.
+ * Who paints a view's plot on `canvas` (in `wrap`): a plot worker of its own (web/plot/
+ * plotter.js: the canvas is handed to it, so the page's thread neither computes nor draws),
+ * or the page, where a browser cannot hand a canvas to a worker or the worker does not start
+ * (the canvas is then replaced by a new one). Returns {paint(scene, results, size) -> layout,
+ * pixels(), stop()}.
  */
-function drawLoop(canvas, ctx, current, emit) {
-  const backend = explorerBackend({ wasm: ctx.wasm, canvas, pool: ctx.pool });
+function painter(wrap, canvas, ctx) {
+  let plotter = null;
+  if (plotWorkerPossible(canvas)) {
+    try {
+      plotter = startPlotter(canvas, { module: coreModule(), startWorker, url: new URL("plot/worker.js", ctx.base) });
+    } catch (e) {
+      console.warn(`groundvib: the page draws the plot (${messageOf(e)})`);
+    }
+  }
+  function onPage(size) {
+    if (plotter) {
+      plotter = null; // the worker stopped: a canvas of the page's, in place of the handed one
+      const fresh = canvas.cloneNode(false);
+      canvas.replaceWith(fresh);
+      canvas = fresh;
+    }
+    canvas.width = size[0];
+    canvas.height = size[1];
+    return canvas;
+  }
+  return {
+    async paint(scene, results, size) {
+      if (plotter) {
+        try {
+          return (await plotter.show({ scene, results, size })).layout;
+        } catch (e) {
+          if (plotter.isReady()) throw e; // a drawing's error; else the worker did not start
+        }
+      }
+      return ctx.wasm.draw(onPage(size), scene, results);
+    },
+    async pixels() {
+      if (plotter && plotter.isReady()) return plotter.pixels();
+      const d = canvas.getContext("2d").getImageData(0, 0, canvas.width, canvas.height);
+      return { width: d.width, height: d.height, data: d.data };
+    },
+    stop: () => plotter && plotter.stop(),
+    canvas: () => canvas,
+  };
+}
+
+/**
+ * The drawing loop of a view: the scene's curves computed in the pool (or on the page's
+ * thread without workers) and drawn by its painter. `current()`: {state, n} (the view's state
+ * and its change count); `emit(layout, state, n)` after each drawing. One drawing at a time:
+ * a change asked for while one is computed is drawn after it.
+ */
+function drawLoop(wrap, canvas, ctx, current, emit) {
+  const { wasm, pool, limits } = ctx;
+  const paint = painter(wrap, canvas, ctx);
   let box = null;
   let busy = null;
   let again = false;
   let layout = null;
   let stopped = false;
+  let lastEvals = null; // the main curve's integrand evaluations: each frequency's cost
+  const cost = (item, i) => {
+    if (!lastEvals || lastEvals.length < 2) return 1;
+    const n = item.options.points;
+    return Math.max(1, lastEvals[n > 1 ? Math.round((i / (n - 1)) * (lastEvals.length - 1)) : 0]);
+  };
   async function once() {
     const { state: s, n } = current();
-    const dpr = pixelRatio(ctx.limits);
+    const dpr = pixelRatio(limits);
     const state = { ...s, mode: s.railway ? "rail" : "road", pins: [], receivers: [], stations: [], record: null, band: null };
-    const result = await backend.compute({ state, points: ctx.limits.axis.points, dpr });
+    const scene = sceneOf(state, { points: limits.axis.points, dpr });
+    const plan = wasm.plan(planOf(scene)); // validates (the view checked it already)
+    const results = pool
+      ? await pool.run(plan, cost)
+      : plan.map((it) => ({ part: it.part, id: it.id, ...wasm.compute_curve(it.params, it.options, 0, it.options.points) }));
     if (stopped) return;
-    const t0 = performance.now();
-    const ratio = window.devicePixelRatio || 1;
+    const main = results.find((r) => r.part === "main");
+    if (main && main.evaluations.length > 1) lastEvals = main.evaluations;
     if (!box) {
-      const r = canvas.getBoundingClientRect();
+      const r = paint.canvas().getBoundingClientRect();
       box = [r.width, r.height];
     }
-    canvas.width = Math.max(1, Math.round(box[0] * ratio));
-    canvas.height = Math.max(1, Math.round(box[1] * ratio));
-    backend.draw(result, { dpr });
+    const ratio = window.devicePixelRatio || 1;
+    const size = [Math.max(1, Math.round(box[0] * ratio)), Math.max(1, Math.round(box[1] * ratio))];
+    const t0 = performance.now();
+    const drawn = paint.paint(scene, results, size);
     performance.measure("groundvib:draw", { start: t0 }); // the page's thread's part (docs/performance.md)
-    layout = result.layout;
-    emit(layout, s, n);
+    layout = await drawn;
+    if (!stopped) emit(layout, s, n);
   }
   async function pump() {
     do {
@@ -289,16 +353,18 @@ function drawLoop(canvas, ctx, current, emit) {
     }
     if (layout) request();
   });
-  resize.observe(canvas);
+  resize.observe(wrap);
   return {
     request,
     idle: async () => {
       while (busy) await busy;
     },
     layout: () => layout,
+    pixels: () => paint.pixels(),
     stop() {
       stopped = true;
       resize.disconnect();
+      paint.stop();
     },
   };
 }
@@ -308,7 +374,7 @@ async function startView(element, options, controls, ctx) {
   let state = initialState(options, ctx);
   const root = document.createElement("div");
   root.className = "gv-mount";
-  const canvas = plotBox(root);
+  const { wrap, canvas } = plotBox(root);
   const sliders = sliderRows(root, controls, ctx, `gv${++mounts}`, (key, x) => {
     try {
       setParams({ [key]: x });
@@ -323,7 +389,7 @@ async function startView(element, options, controls, ctx) {
   let changes = 0; // how many changes were asked for
   let told = 0; // the change count of the last drawing the listeners heard of
   let destroyed = false;
-  const loop = drawLoop(canvas, ctx, () => ({ state, n: changes }), (layout, drawn, n) => {
+  const loop = drawLoop(wrap, canvas, ctx, () => ({ state, n: changes }), (layout, drawn, n) => {
     if (n <= told) return;
     told = n;
     const event = { params: { ...drawn.params }, railway: drawn.railway && { ...drawn.railway }, mix: drawn.mix, curve: plainCurve(layout.curve) };
@@ -369,6 +435,7 @@ async function startView(element, options, controls, ctx) {
     getSummary: () => (loop.layout() ? loop.layout().summary : null),
     getCurve: () => (loop.layout() ? plainCurve(loop.layout().curve) : null),
     idle: () => loop.idle(),
+    pixels: () => loop.pixels(),
     on(name, fn) {
       if (name !== "change") throw new Error(`on: unknown event \`${name}\` (only "change")`);
       listeners.add(fn);

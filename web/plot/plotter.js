@@ -22,15 +22,16 @@ export function plotWorkerPossible(canvas) {
  * resolves, on the compiled core module (`module`: a promise of it). Every call waits until
  * the worker has started and is sent in the order it was made. Returns {ready (a promise),
  * isReady(), stop(), connect(ports), draw(args), cancel(job), show(args), pixels(), idle()}:
- * the worker's calls (see web/plot/worker.js), each a promise.
+ * the worker's calls (see web/plot/worker.js), each a promise. `url`: the plot worker's script
+ * (by default the one beside this module; the JS API passes the one of the site it loads from).
  */
-export function startPlotter(canvas, { module, when = Promise.resolve(), startWorker }) {
+export function startPlotter(canvas, { module, when = Promise.resolve(), startWorker, url = new URL("./worker.js", import.meta.url) }) {
   let client = null;
   const ready = Promise.all([module, when]).then(async ([m]) => {
     // handed over only now: the hand-over costs the page's thread some 20 ms, which the first
     // plot does not wait for
     const offscreen = canvas.transferControlToOffscreen();
-    const w = startWorker(new URL("./worker.js", import.meta.url));
+    const w = startWorker(url);
     await w.call("init", { module: m, canvas: offscreen }, [offscreen]);
     client = w;
     return w;
