@@ -188,3 +188,24 @@ test("embed mode answers its parent's ask with its height, as the documented mes
   assert.ok(Number.isInteger(got[0].height) && got[0].height > 200, JSON.stringify(got));
   await p.close();
 });
+
+test("embed.js sizes only the frame a message comes from, and ignores one from elsewhere", async () => {
+  const explorer = await session.open("");
+  const code = await copiedCode(explorer);
+  await explorer.close();
+  const url = await hostPage("source", `${code}\n${code.replace(/<script[^>]*><\/script>/, "")}`);
+  const p = await session.open(url, { ready: false });
+  const frames = p.locator("iframe");
+  await p.waitForFunction(() => [...document.querySelectorAll("iframe")].every((f) => f.style.height !== ""));
+  const sized = await p.evaluate(() => [...document.querySelectorAll("iframe")].map((f) => f.style.height));
+  // a message from the host page itself (not one of its frames) is not obeyed
+  const after = await p.evaluate(async () => {
+    postMessage({ type: "groundvib:resize", height: 55 }, "*");
+    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+    return [...document.querySelectorAll("iframe")].map((f) => f.style.height);
+  });
+  assert.deepEqual(after, sized, "a message from the host's own window resizes nothing");
+  assert.equal(await frames.count(), 2);
+  assert.ok(sized.every((h) => parseFloat(h) > 200), `both frames sized: ${sized}`);
+  await p.close();
+});
