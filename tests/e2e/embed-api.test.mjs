@@ -150,14 +150,17 @@ test("a bad attribute is said in the element, in words; a bad change keeps the l
     `<script src="${session.url}groundvib.js" type="module"></script>
 <groundvib-plot id="bad" v="fast"></groundvib-plot>
 <groundvib-plot id="unknown" speed="3"></groundvib-plot>
+<groundvib-plot id="slider" controls="v,speed"></groundvib-plot>
 <groundvib-plot id="good" a="40"></groundvib-plot>`,
   );
   const p = await session.open(url, { ready: false });
-  await p.waitForFunction(() => ["bad", "unknown", "good"].every((id) => document.getElementById(id).ready));
-  await p.evaluate(() => Promise.all(["bad", "unknown", "good"].map((id) => document.getElementById(id).ready)));
+  const ids = ["bad", "unknown", "slider", "good"];
+  await p.waitForFunction((list) => list.every((id) => document.getElementById(id).ready), ids);
+  await p.evaluate((list) => Promise.all(list.map((id) => document.getElementById(id).ready)), ids);
   const say = (id) => p.evaluate((i) => document.getElementById(i).shadowRoot.querySelector("[role=alert]").textContent, id);
   assert.match(await say("bad"), /“v=fast”: not a number/);
   assert.match(await say("unknown"), /`speed` is not a key of the plot/);
+  assert.match(await say("slider"), /“controls” lists “speed”, which is not a slider/);
   assert.equal(await say("good"), "");
   await p.evaluate(() => document.getElementById("good").setAttribute("a", "-3"));
   await p.waitForFunction(() => document.getElementById("good").shadowRoot.querySelector("[role=alert]").textContent !== "");

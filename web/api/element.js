@@ -11,7 +11,7 @@
 // setRailway, getMix, getCriteria, getSummary, getCurve, idle, pixels) and `version`, `view` (null
 // until drawn) and `ready` (a promise of the view); it fires `change` (a CustomEvent whose
 // `detail` is mount's change event) after each redraw caused by a change.
-import { mount } from "./mount.js";
+import { SLIDERS, mount } from "./mount.js";
 import { VERSION } from "./version.js";
 import { messageOf } from "../core/format.js";
 
@@ -84,7 +84,15 @@ export class GroundvibPlot extends HTMLElement {
     this.view = null;
     this.holder.replaceChildren();
     const base = this.getAttribute("base") || undefined;
-    this.ready = mount(this.holder, { controls: controlsOf(this), base, keys: keysOf(this) }).then(
+    const controls = controlsOf(this);
+    const notSlider = controls.find((k) => !SLIDERS.some((s) => s.key === k));
+    if (notSlider !== undefined) {
+      const e = new Error(`the attribute “controls” lists “${notSlider}”, which is not a slider; the sliders are ${SLIDERS.map((s) => s.key).join(", ")}`);
+      this.say(e, "The plot is not drawn: ");
+      this.ready = Promise.resolve(null);
+      return this.ready;
+    }
+    this.ready = mount(this.holder, { controls, base, keys: keysOf(this) }).then(
       (view) => {
         this.view = view;
         this.say(null);
@@ -93,7 +101,8 @@ export class GroundvibPlot extends HTMLElement {
       },
       (e) => {
         this.holder.replaceChildren();
-        this.say(e, e.key === "load" ? "" : `The plot is not drawn: the attribute ${e.key ? `“${e.key}”` : ""} is not usable: `);
+        const what = e.key && e.key !== "load" ? `The plot is not drawn: the attribute “${e.key}” is not usable: ` : e.key ? "" : "The plot is not drawn: ";
+        this.say(e, what);
         return null;
       },
     );
