@@ -102,7 +102,7 @@ test("the guide's iframe snippet is what Copy embed code writes", async () => {
   await p.close();
 });
 
-const WIDTHS = VIEWPORT === "phone" ? [320, 390] : [390, 900, 1280, 1600];
+const WIDTHS = VIEWPORT === "phone" ? [320, 390, 1280] : [390, 900, 1280, 1600];
 
 for (const width of WIDTHS) {
   test(`at ${width} px the frame sizes itself: a 16:9 plot, every slider whole, no empty space, no scrolling`, async () => {
