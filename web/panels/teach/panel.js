@@ -364,6 +364,20 @@ function setupPins(t) {
   return { pinState, receivers, receiversBox };
 }
 
+/** The Welch estimate in words: its segments, resolution, degrees of freedom, band and leakage. */
+function welchWords(info) {
+  const [lo, hi] = info.welch_band;
+  const leak =
+    info.leaves_below_hz == null
+      ? ""
+      : ` Up to ${fmt(info.leaves_below_hz)} Hz the estimate's lowest bins leave that band: with segments of ${fmt(info.welch_segment / info.sample_rate_hz)} s, a bin there is only ${fmt(info.resolution_hz)} Hz wide and the window's side lobes leak in the larger content below it (leakage), so the estimate there is not the model's. Longer segments move this lower.`;
+  return (
+    `Welch PSD: Hann, ${info.welch_segment}-sample segments (resolution ${fmt(info.resolution_hz)} Hz), ${info.welch_averages} averages at half overlap, ` +
+    `ν = ${fmt(info.welch_dof)} degrees of freedom: 95 % of its bins should lie within ${fmt(lo)} to ${fmt(hi)} times the curve (the dotted band). ` +
+    `Shorter segments give more averages and a narrower band, but coarser bins.${leak}`
+  );
+}
+
 /** The random record: generated in the worker from the state as drawn, its maxima and up-crossings, its CSV and WAV, its Welch PSD on the main plot. */
 function setupRecord(t) {
   const $ = (id) => document.getElementById(id);
@@ -447,19 +461,6 @@ function setupRecord(t) {
     $("synth-wav-note").textContent = "";
     redraw();
   });
-  /** The Welch estimate in words: its segments, resolution, degrees of freedom, band and leakage. */
-  function welchWords(info) {
-    const [lo, hi] = info.welch_band;
-    const leak =
-      info.leaves_below_hz == null
-        ? ""
-        : ` Up to ${fmt(info.leaves_below_hz)} Hz the estimate's lowest bins leave that band: with segments of ${fmt(info.welch_segment / info.sample_rate_hz)} s, a bin there is only ${fmt(info.resolution_hz)} Hz wide and the window's side lobes leak in the larger content below it (leakage), so the estimate there is not the model's. Longer segments move this lower.`;
-    return (
-      `Welch PSD: Hann, ${info.welch_segment}-sample segments (resolution ${fmt(info.resolution_hz)} Hz), ${info.welch_averages} averages at half overlap, ` +
-      `ν = ${fmt(info.welch_dof)} degrees of freedom: 95 % of its bins should lie within ${fmt(lo)} to ${fmt(hi)} times the curve (the dotted band). ` +
-      `Shorter segments give more averages and a narrower band, but coarser bins.${leak}`
-    );
-  }
   /** The record's maxima and up-crossings beside the predictions: the table and the histogram. */
   function showPeaks(p) {
     const body = peaksTable.tBodies[0];
