@@ -210,13 +210,9 @@ test("pins: up to six in the legend with what differs, kept across a quantity sw
   assert.match(legend[2], /pin 2: D = 0\.00146 s/);
   // the pins beside the chain's stages and the distance curve
   const chainWasOpen = await page.evaluate(() => document.getElementById("chain").open);
-  await page.evaluate(() => (document.getElementById("chain").open = document.getElementById("distance").open = true));
+  await page.evaluate(() => (document.getElementById("chain").open = true));
   await page.waitForFunction(() => /; 2 pinned curves beside it/.test(document.getElementById("chain-road").getAttribute("aria-label") || ""));
-  await page.waitForFunction(() => /2 pinned curves beside it/.test(document.getElementById("distance-plot").getAttribute("aria-label") || ""));
-  await page.evaluate((c) => {
-    document.getElementById("distance").open = false;
-    document.getElementById("chain").open = c;
-  }, chainWasOpen);
+  await page.evaluate((c) => (document.getElementById("chain").open = c), chainWasOpen);
   await settle();
   // dragging still redraws with pins
   const h = await canvasHash(page);
@@ -310,6 +306,11 @@ test("band RMS against distance: drawn when opened, decays, marks u0 and follows
   const want = Number(m[5]) * Math.sqrt(Math.asinh(1000 / (2 * Number(m[8]))) / Math.asinh(1000 / (2 * Number(m[6]))));
   assert.ok(Math.abs(Number(m[7]) / want - 1) < 2e-3, `spreading alone ${m[7]} against ${want}`);
   assert.ok(Number(m[7]) > Number(m[3]), "the damped road falls faster than spreading alone");
+  // a pin's curve beside it
+  await page.click("#pin");
+  await page.waitForFunction(() => /; 1 pinned curve beside it/.test(document.getElementById("distance-plot").getAttribute("aria-label") || ""));
+  await page.click("#clear-pins");
+  await settle();
   // a slider change redraws the distance plot once the sliders pause
   const h = await canvasHash(page, "distance-plot");
   const before = await page.evaluate(() => performance.getEntriesByName("distance").length);
