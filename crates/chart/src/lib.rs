@@ -34,6 +34,7 @@ pub mod layout;
 pub mod palette;
 pub mod record;
 pub mod render;
+pub mod rich;
 pub mod spec;
 pub mod ticks;
 

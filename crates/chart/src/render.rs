@@ -185,6 +185,37 @@ impl<DB: DrawingBackend> Pen<'_, DB> {
             .map_err(err)
     }
 
+    /// A title line with its subscripts (`S_{yy}`, crate::rich): each run from the left
+    /// edge of its box, a subscript smaller and lowered.
+    fn rich_label(&self, t: &PlacedText, size: f64, color: RGBColor) -> Result<(), String> {
+        let runs = crate::rich::runs(&t.text);
+        if runs.len() == 1 {
+            return self.label(t, size, color);
+        }
+        let mid = 0.5 * (t.rect.y0 + t.rect.y1);
+        let mut x = t.rect.x0;
+        for (run, sub) in runs {
+            let (sz, y) = if sub {
+                (
+                    size * crate::rich::SUB_SCALE,
+                    mid + crate::rich::SUB_DROP * size,
+                )
+            } else {
+                (size, mid)
+            };
+            let style = text_style(sz, &color);
+            self.root
+                .draw_text(&run, &style, ipt((x, y)))
+                .map_err(err)?;
+            let w = self
+                .root
+                .estimate_text_size(&run, &style)
+                .map_or(0.6 * sz * run.chars().count() as f64, |(a, _)| f64::from(a));
+            x += w;
+        }
+        Ok(())
+    }
+
     /// The grid: the light lines, then the darker ones at the numbered ticks.
     fn grid(&self) -> Result<(), String> {
         let (p, plot) = (self.p, self.plot);
@@ -365,7 +396,7 @@ impl<DB: DrawingBackend> Pen<'_, DB> {
             .map_err(err)?;
         }
         for t in &p.title {
-            self.label(t, p.title_font, INK)?;
+            self.rich_label(t, p.title_font, INK)?;
         }
         for (m, l) in s.markers.iter().zip(&p.marker_labels) {
             if let Some(l) = l {

@@ -33,22 +33,22 @@ impl Stage {
     pub fn texts(self) -> (&'static str, &'static str, &'static str) {
         match self {
             Stage::Road => (
-                "Road roughness S_yy(β), β = ω/v (eq. 7)",
+                "Road roughness S_{yy}(β), β = ω/v (eq. 7)",
                 "S_yy (m³/rad)",
                 "The road profile's spectrum S_yy(β) = S_y0 (β/γ0)^(−n), read at the wavenumber β = ω/v that a vehicle at speed v turns into the frequency ω.",
             ),
             Stage::Vehicle => (
-                "Vehicle response |H_z̈y(ω)|² (Fig. 2)",
+                "Vehicle response |H_{z̈y}(ω)|² (Fig. 2)",
                 "|H|² (1/s⁴)",
                 "How strongly the two-mass vehicle turns road height into axle acceleration; the peaks are its coupled modes (body bounce and wheel hop, marked).",
             ),
             Stage::Mass => (
-                "Axle-mass spectrum S_mm(β), β = ω/v (eq. 9)",
+                "Axle-mass spectrum S_{mm}(β), β = ω/v (eq. 9)",
                 "S_mm (kg²/m)",
                 "The random Poisson stream of axles of mean spacing u0: its spectrum of mass along the road, with the tyre-patch sinc roll-off.",
             ),
             Stage::Load => (
-                "Load spectrum S_pp(0, ω) = S_mm(ω/v) S_z̈z̈(ω/v)/v (eq. 10)",
+                "Load spectrum S_{pp}(0, ω) = S_{mm}(ω/v) S_{z̈z̈}(ω/v)/v (eq. 10)",
                 "S_pp (N²·s/m)",
                 "The dynamic force of the moving axles seen at one road point (wavenumber γ = 0): axle masses times vehicle accelerations.",
             ),

@@ -122,14 +122,14 @@ impl Teach {
             let (title, explanation) = match (rail, id) {
                 (Some(r), Stage::Road) => (
                     format!(
-                        "Track irregularity S_yy(β), β = ω/v ({})",
+                        "Track irregularity S_{{yy}}(β), β = ω/v ({})",
                         r.track.label()
                     ),
                     "The rail's vertical irregularity spectrum (the published one-sided level halved to two-sided), read at β = ω/v; short-wavelength rail roughness is not included.".to_owned(),
                 ),
                 (Some(r), Stage::Mass) => (
                     format!(
-                        "Train mass spectrum S_mm(β), β = ω/v: lines every v/car = {} Hz",
+                        "Train mass spectrum S_{{mm}}(β), β = ω/v: lines every v/car = {} Hz",
                         sig4(s.model.traffic().v / r.car_m)
                     ),
                     format!(
@@ -141,8 +141,11 @@ impl Teach {
                 ),
                 _ => (title.to_owned(), explanation.to_owned()),
             };
+            // the chart draws the title's subscripts (`S_{yy}`); the page and the text alternative
+            // read it as plain words (`S_yy`)
+            let mut p = Chart::new(&title, "Frequency (Hz)", y_desc, (f0, f1));
+            let title = groundvib_chart::rich::plain(&title);
             let title = title.as_str();
-            let mut p = Chart::new(title, "Frequency (Hz)", y_desc, (f0, f1));
             p.dpr = s.options.dpr;
             p.y_floor = 1e-10;
             p.lines.push(Line {

@@ -18,11 +18,16 @@ pub(super) fn title(cx: &Cx<'_>, top: &mut f64) -> Vec<PlacedText> {
     let title: Vec<PlacedText> = if s.title.is_empty() {
         Vec::new()
     } else {
-        let tw = |t: &str| measure(t, title_font).0;
+        // widths with the title's subscripts (crate::rich: `S_{yy}`) as drawn
+        let tw = |t: &str| crate::rich::width(t, title_font, measure);
         wrap(&s.title, w - 2.0 * pad, &tw)
             .into_iter()
             .map(|t| {
-                let (tw, th) = measure(&t, title_font);
+                let (tw, th) = if t.contains("_{") {
+                    (tw(&t), measure(&crate::rich::plain(&t), title_font).1)
+                } else {
+                    measure(&t, title_font)
+                };
                 let r = Rect::new((w - tw).max(0.0) / 2.0, *top, tw.min(w), th);
                 *top += th;
                 PlacedText { text: t, rect: r }

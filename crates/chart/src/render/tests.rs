@@ -160,3 +160,69 @@ fn every_kind_of_chart_draws_as_recorded() {
         shown(&mut DIGESTS.iter().map(|(n, d)| (n.to_string(), *d)))
     );
 }
+
+/// A title's `_{…}` runs are drawn as subscripts: smaller, lower and after the text before
+/// them; the layout's title box is as wide as the runs drawn.
+#[test]
+fn a_title_draws_its_subscripts_smaller_and_lower() {
+    let mut c = Chart::new("Road S_{yy}(β)", "Frequency (Hz)", "PSD", (1.0, 100.0));
+    c.lines.push(crate::spec::Line {
+        label: "road".into(),
+        color: crate::palette::BLUE,
+        dash: crate::spec::Dash::Solid,
+        width: 1.5,
+        points: vec![(1.0, 1e-6), (100.0, 1e-8)],
+    });
+    let (r, layout) = Record::chart(&c, 400, 300).unwrap();
+    let text = r.text();
+    let at = |run: &str| {
+        text.lines()
+            .find(|l| l.starts_with("text ") && l.contains(&format!("\"{run}\"")))
+            .unwrap_or_else(|| panic!("{run} is drawn: {text}"))
+            .to_owned()
+    };
+    // "text \"yy\" at x,y … 12px …": the position and the size of a run
+    let place = |line: &str| -> (f64, f64, f64) {
+        let mut words = line.split_whitespace();
+        let xy = words
+            .by_ref()
+            .skip_while(|w| *w != "at")
+            .nth(1)
+            .unwrap()
+            .to_owned();
+        let (x, y) = xy.split_once(',').unwrap();
+        let px = line.split_whitespace().find(|w| w.ends_with("px")).unwrap();
+        (
+            x.parse().unwrap(),
+            y.parse().unwrap(),
+            px.trim_end_matches("px").parse().unwrap(),
+        )
+    };
+    let (road, yy, beta) = (place(&at("Road S")), place(&at("yy")), place(&at("(β)")));
+    assert!(!text.contains("S_{yy}"), "the markup is not drawn");
+    assert_eq!(layout.title.len(), 1);
+    assert!(
+        road.0 < yy.0 && yy.0 < beta.0,
+        "in order: {road:?} {yy:?} {beta:?}"
+    );
+    assert!(
+        yy.1 > road.1 && (beta.1 - road.1).abs() < 0.5,
+        "the subscript lower"
+    );
+    assert!(
+        yy.2 < road.2 && (beta.2 - road.2).abs() < 1e-9,
+        "the subscript smaller"
+    );
+    // the title box is the plain text's width or less (the subscript is smaller)
+    let plain = Record::chart(
+        &Chart::new("Road Syy(β)", "Frequency (Hz)", "PSD", (1.0, 100.0)),
+        400,
+        300,
+    )
+    .unwrap()
+    .1;
+    assert!(
+        layout.title[0].rect.x1 - layout.title[0].rect.x0
+            <= plain.title[0].rect.x1 - plain.title[0].rect.x0 + 0.5
+    );
+}
