@@ -285,8 +285,12 @@ test("random record: plot, Welch overlay, CSV and WAV downloads parse back", asy
   await page.fill("#synth-segment", "4");
   await page.press("#synth-segment", "Enter");
   assert.match(await page.textContent("#synth-segment-error"), /Welch segment/);
-  // hiding the overlay
-  await page.uncheck("#synth-overlay");
+  await page.fill("#synth-segment", "1024");
+  await page.press("#synth-segment", "Enter");
+  // hiding the overlay (by keyboard: on a phone the sticky plot may cover a pointer's target)
+  await page.focus("#synth-overlay");
+  await page.keyboard.press("Space");
+  assert.equal(await page.isChecked("#synth-overlay"), false);
   await settle();
   assert.doesNotMatch((await legendText()).join(" | "), /random record|χ² band/);
 });

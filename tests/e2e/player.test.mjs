@@ -280,7 +280,7 @@ test("player: the picked frequency is marked on the main plot, and a tap (phone)
       for (let c = Math.ceil(x0); c < x1; c++) {
         if (!green((y * o.width + c) * 4)) continue;
         if (Math.abs(c - x) <= 2) atX++;
-        else if (Math.abs(c - x) > 200) elsewhere++;
+        else if (Math.abs(c - x) > 200 && y > y0 + 20 * devicePixelRatio) elsewhere++; // below the line's label
       }
     }
     return { atX, elsewhere, height: y1 - y0 };
