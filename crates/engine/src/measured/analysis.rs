@@ -640,3 +640,60 @@ pub fn damping_from_attenuation(d: f64, v_r: f64, lambda_r: f64) -> Result<f64, 
     let omega = TAU * v_r / lambda_r;
     Ok(2.0 * v_r * d / (omega * omega))
 }
+
+#[cfg(test)]
+mod dof_tests {
+    use super::{welch, Record, WelchOptions};
+    use rand::SeedableRng;
+    use rand_chacha::ChaCha8Rng;
+    use rand_distr::{Distribution, StandardNormal};
+
+    /// The spread of a Welch estimate of white Gaussian noise about its expectation `2σ²/fs`
+    /// is `Var(G/E G) = 2/ν` (a χ²_ν/ν variable): the equivalent degrees of freedom of
+    /// [`super::welch_dof`], checked on seeded records at no overlap (ν = 2K) and at the Hann
+    /// window's half overlap (ν ≈ 1.89 K), pooling the bins away from DC and Nyquist of 320
+    /// records. Seeds 11 and 12 give variances within 1 % of `2/ν`; at half overlap `ν = 2K`
+    /// would be 5.6 % off, so the overlap's correction is what is tested.
+    #[test]
+    fn the_estimates_spread_is_that_of_its_degrees_of_freedom() {
+        for (overlap, seed) in [(0.0, 11u64), (0.5, 12u64)] {
+            let mut rng = ChaCha8Rng::seed_from_u64(seed);
+            let mut ratios = Vec::new();
+            let mut nu = 0.0;
+            let mut k = 0;
+            for _ in 0..320 {
+                let x: Vec<f64> = (0..8192).map(|_| StandardNormal.sample(&mut rng)).collect();
+                let opts = WelchOptions {
+                    segment: Some(256),
+                    overlap,
+                    ..WelchOptions::default()
+                };
+                let s = welch(&Record::new(x, 1.0).unwrap(), &opts).unwrap();
+                nu = s.dof;
+                k = s.averages;
+                let n = s.psd.len();
+                ratios.extend(s.psd[2..n - 2].iter().map(|g| g / 2.0));
+            }
+            let mean = ratios.iter().sum::<f64>() / ratios.len() as f64;
+            let var =
+                ratios.iter().map(|r| (r - mean).powi(2)).sum::<f64>() / (ratios.len() - 1) as f64;
+            assert!((mean - 1.0).abs() < 0.02, "overlap {overlap}: mean {mean}");
+            eprintln!(
+                "overlap {overlap}: K {k}, ν {nu}, var {var}, 2/ν {}",
+                2.0 / nu
+            );
+            assert!(
+                (var / (2.0 / nu) - 1.0).abs() < 0.03,
+                "overlap {overlap}: variance {var} against 2/ν = {} (ν = {nu})",
+                2.0 / nu
+            );
+            if overlap > 0.0 {
+                // the overlap counts: ν = 2K would be refused
+                assert!(
+                    (var / (1.0 / k as f64) - 1.0).abs() > 0.03,
+                    "{var} against 1/K"
+                );
+            }
+        }
+    }
+}
