@@ -311,3 +311,24 @@ test("the one-page summary: a self-contained HTML file with the engine's report,
   assert.deepEqual(printed, { plot: true, readouts: true, sliders: false, summaryButton: false });
   assert.deepEqual(session.consoleErrors, []);
 });
+
+test("the area under the PSD: the shaded band's m0 is its mean square, as the engine's band RMS; a band the other way round is refused in words", async () => {
+  const p = await session.open("#quantity=velocity&open=timestats");
+  await p.waitForFunction(() => document.getElementById("ts-area-result").dataset.m0);
+  const rms = Number(await p.getAttribute("#ts-area-result", "data-rms"));
+  const m0 = Number(await p.getAttribute("#ts-area-result", "data-m0"));
+  assert.equal(rms, Math.sqrt(m0));
+  // the engine's accurate band RMS over 1–3 Hz (the lessons' band_rms): the drawn curve's area within 1 %
+  const exact = await p.evaluate(() => window.groundvibPage.lessonAnswer("quantity=velocity", { quantity: "band_rms", args: { band_hz: [1, 3] } }));
+  assert.ok(Math.abs(rms / exact.value - 1) < 0.01, `${rms} against ${exact.value}`);
+  assert.match(await p.textContent("#ts-area-result"), /^The shaded area from 1 to 3 Hz: m₀ = .* \(mm\/s\)²|^The shaded area from 1 to 3 Hz: m₀ = .* \(m\/s\)²/);
+  assert.ok((await distinctColours(p, "ts-area")) > 5, "drawn");
+  // a wider band holds more of the mean square
+  await commit(p, "#ts-area-hi", "20");
+  await p.waitForFunction((m) => Number(document.getElementById("ts-area-result").dataset.m0) > m, m0);
+  // the lower edge above the upper: refused, said in words
+  await commit(p, "#ts-area-lo", "50");
+  await p.waitForFunction(() => /^Not drawn: .*lower edge below its upper one/.test(document.getElementById("ts-area-result").textContent));
+  await p.close();
+  assert.deepEqual(session.consoleErrors, []);
+});

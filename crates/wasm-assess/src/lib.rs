@@ -25,6 +25,7 @@
 
 #![forbid(unsafe_code)]
 
+mod area;
 mod decide;
 mod lesson;
 mod uncertain;

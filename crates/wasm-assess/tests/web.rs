@@ -587,3 +587,33 @@ fn lessons_read_and_answers_are_the_engines() {
         Some("link.open")
     );
 }
+
+/// The area under the PSD: the shaded band's m0 is the drawn curve's mean square over it (the
+/// engine's accurate band RMS to the curve's 1 %), a part of the whole band's, and a band
+/// outside the plotted one is named.
+#[wasm_bindgen_test]
+fn the_shaded_area_is_the_bands_mean_square() {
+    let mut ex = Assess::new();
+    assert_eq!(
+        error_key(&ex.draw_area(1.0, 3.0, off()).unwrap_err()).as_deref(),
+        Some("state")
+    );
+    drawn(&mut ex, &[]);
+    let a = ex.draw_area(1.0, 3.0, off()).unwrap();
+    let (m0, rms, total, share) = (
+        get(&a, "m0").as_f64().unwrap(),
+        get(&a, "rms").as_f64().unwrap(),
+        get(&a, "m0_total").as_f64().unwrap(),
+        get(&a, "share").as_f64().unwrap(),
+    );
+    assert_eq!(rms, m0.sqrt());
+    assert!(m0 > 0.0 && m0 < total && (share - m0 / total).abs() < 1e-15);
+    let exact = groundvib_engine::Model::new(&groundvib_engine::Params::paper())
+        .band_rms(groundvib_engine::Quantity::Velocity, 1.0, 3.0)
+        .unwrap();
+    assert!((rms / exact - 1.0).abs() < 1e-2, "{rms} against {exact}");
+    for (lo, hi) in [(3.0, 1.0), (0.1, 3.0), (1.0, 1e4), (f64::NAN, 2.0)] {
+        let e = ex.draw_area(lo, hi, off()).unwrap_err();
+        assert_eq!(error_key(&e).as_deref(), Some("area.band"), "{lo} {hi}");
+    }
+}

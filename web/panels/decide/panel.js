@@ -21,6 +21,7 @@ import { startWorker } from "../../rpc/worker-rpc.js";
 import { blit } from "../bitmap.js";
 import { STALE, newestWins } from "../../rpc/latest.js";
 import { bindingStreams } from "../../link/mix.js";
+import { setupArea } from "./area.js";
 
 /** The pause after the last change before the statistics are computed again, ms. */
 const PAUSE_MS = 150;
@@ -265,6 +266,7 @@ export function setupDecide(wasm, ctx) {
   let drawn = null; // the main plot's state as drawn: {params, options, frequency_hz, psd}
   let statsWorker = null; // the time statistics and the summary
   const stats = () => (statsWorker ||= newestWins(() => startWorker(WORKER_URL)));
+  const area = setupArea({ stats, drawn: () => drawn, words });
 
   // ---- time statistics ------------------------------------------------------------------
   const panel = $("timestats");
@@ -334,6 +336,7 @@ export function setupDecide(wasm, ctx) {
     status.textContent = "";
     canvas.setAttribute("aria-label", r.out.aria);
     showStats(el, r.out, duration);
+    area.draw();
     return null;
   }
 

@@ -5,6 +5,8 @@
 //   solve({params, railway, request})            → solve_criterion's answer;
 //   time_stats({state, duration_s, size: [w, h]}) → {out, bitmap}: the statistics and their
 //                                                   plot, drawn here on an OffscreenCanvas;
+//   area({state, band: [lo, hi], size: [w, h]})    → {out, bitmap}: the area under the PSD over
+//                                                   the band (its m0), drawn here;
 //   report({state, criteria, duration_s})          → the summary's content.
 // `state` is the main plot as drawn ({params, options, frequency_hz, psd, mix}: with a vehicle
 // mix, its streams, whose total the statistics and the summary describe); every call carries
@@ -29,6 +31,13 @@ serve(ready, {
     setState(state);
     const canvas = new OffscreenCanvas(size[0], size[1]);
     const out = assess.time_stats(duration_s, canvas);
+    const bitmap = canvas.transferToImageBitmap();
+    return withTransfer({ out, bitmap }, [bitmap]);
+  },
+  area({ state, band, size }) {
+    setState(state);
+    const canvas = new OffscreenCanvas(size[0], size[1]);
+    const out = assess.draw_area(band[0], band[1], canvas);
     const bitmap = canvas.transferToImageBitmap();
     return withTransfer({ out, bitmap }, [bitmap]);
   },
