@@ -3,7 +3,7 @@
 //! which is the area shaded (the time statistics panel's m₀ over the whole band).
 
 use groundvib_chart::palette;
-use groundvib_chart::{Chart, Dash, Fill, Line};
+use groundvib_chart::{Chart, Dash, Fill, Legend, Line};
 use groundvib_engine::format::sig4;
 use groundvib_engine::spectrum::convert_psd;
 use groundvib_engine::Convention;
@@ -125,6 +125,7 @@ impl Assess {
         p.y_log = false;
         p.y_fixed = Some((0.0, if top > 0.0 { top * 1.08 } else { 1.0 }));
         p.dpr = s.options.dpr;
+        p.legend = Legend::Inside;
         p.fill = Some(Fill {
             label: format!(
                 "area = m₀ = {} {u2}, RMS {} {unit}",
