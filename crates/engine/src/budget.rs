@@ -27,6 +27,7 @@ use crate::format::sig4;
 pub use crate::tolerances::LITERAL_INTEGRAL_WEIGHT;
 use crate::tolerances::{
     BUDGET_BYTES, BUDGET_EVALUATIONS, BUDGET_INTEGRALS, BUDGET_MAX_FACTOR, GROUND_MAX_EVALS,
+    WEIGHT_INTEGRAND,
 };
 
 /// Integrand evaluations one eq. (6) integral can take at most: the quadrature's cap
@@ -190,10 +191,12 @@ impl Budget {
             Some(x) => format!("{key} = {} would fit", shown(x)),
             None => format!("no value of {key} alone would fit"),
         };
+        // How to raise the budget is the caller's to say (the command line's `--budget`; the
+        // page has no such control).
         Err(Error::OverBudget {
             key: key.to_owned(),
             message: format!(
-                "{key} = {}: {what} would take {excess}; {advice} (or raise the work budget)",
+                "{key} = {}: {what} would take {excess}; {advice}",
                 shown(value)
             ),
         })
@@ -317,6 +320,102 @@ pub fn smallest_fit(lo: f64, hi: f64, integer: bool, fits: impl Fn(f64) -> bool)
     // A little above the boundary, so that the value shown (4 digits) fits too.
     let x = b.exp() * (1.0 + 1e-3);
     Some(if integer { x.ceil().min(hi) } else { x.min(hi) })
+}
+
+/// Most segments of one band-RMS integral: the band's ends and, for each of the vehicle's at
+/// most two damped modes, the mode and its two Doppler images (`Model::band_breaks`).
+pub const BAND_MAX_SEGMENTS: u64 = 7;
+
+/// The work meter of the band-RMS integrals of one computation (a table of one-third-octave
+/// bands, its overall level, the streams of a mix): the eq. (6) integrand evaluations they
+/// take, against an allowance from the [`Budget`].
+///
+/// A band integral's cost cannot be told from its parameters before it runs (it is set by
+/// how sharp the Rayleigh peaks and the vehicle's resonances are, and by how far the adaptive
+/// rules must bisect towards them), and its a-priori bound (4,000 PSD values of up to 20,072
+/// evaluations each) is a minute of one core. So the meter bounds the work instead: a band
+/// integral starts only while the meter has room, and its rule stops refining as soon as it
+/// has none, so that the work done never exceeds [`Meter::bound`]: the allowance plus one
+/// integral's first rules (or one railway band's grid). A computation that ran the meter
+/// out is refused ([`Meter::refusal`]); one that did not is exact to its tolerances.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Meter {
+    /// Integrand evaluations counted so far.
+    pub used: u64,
+    /// Evaluations allowed (refinement stops at this count).
+    pub allowance: u64,
+    /// The largest first step of an integral started so far (its first rules on every
+    /// segment, or its whole railway grid), in evaluations.
+    pub first_step: u64,
+    /// The band integrals completed within the allowance: `(f_lo, f_hi, evaluations)`.
+    pub done: Vec<(f64, f64, u64)>,
+    /// Whether a refinement was stopped, or an integral not started, for want of room.
+    pub ran_out: bool,
+}
+
+impl Meter {
+    /// A meter allowing `budget.evaluations / WEIGHT_INTEGRAND` evaluations (2e8 by default:
+    /// about 10 s of one core at the slowest measured 50 ns).
+    pub fn new(budget: &Budget) -> Self {
+        Self::with_allowance(count(budget.evaluations as f64 / WEIGHT_INTEGRAND))
+    }
+
+    /// A meter allowing `allowance` evaluations.
+    pub fn with_allowance(allowance: u64) -> Self {
+        Self {
+            used: 0,
+            allowance,
+            first_step: 0,
+            done: Vec::new(),
+            ran_out: false,
+        }
+    }
+
+    /// Whether there is room for more work.
+    pub fn has_room(&self) -> bool {
+        self.used < self.allowance
+    }
+
+    /// Count `n` evaluations.
+    pub fn add(&mut self, n: u64) {
+        self.used = self.used.saturating_add(n);
+    }
+
+    /// The most work the computation metered can have done: the allowance and one
+    /// integral's first step (an upper bound, checked by the property tests).
+    pub fn bound(&self) -> u64 {
+        self.allowance.saturating_add(self.first_step)
+    }
+
+    /// The first step of a road band integral: the 15-point rules on its segments, each
+    /// value an eq. (6) integral of at most [`INTEGRAL_MAX_EVALS`], and one refinement of
+    /// 30 values.
+    pub fn road_first_step(segments: usize) -> u64 {
+        (15 * (segments as u64).min(BAND_MAX_SEGMENTS) + 30) * INTEGRAL_MAX_EVALS
+    }
+
+    /// The refusal of a computation that ran the meter out: `what` (e.g. "the one-third-octave
+    /// bands of 1 to 80 Hz"), the key and value of the parameter that drives it, and, when
+    /// some of the bands were done, how far they reached and what they took.
+    pub fn refusal(&self, what: &str, key: &str, value: f64) -> Error {
+        let reached = match self.done.iter().map(|d| d.1).reduce(f64::max) {
+            Some(hi) => format!(
+                "; the bands up to {} Hz took {:.3e} of them, and a lower fmax takes less",
+                shown(hi),
+                self.done.iter().map(|d| d.2).sum::<u64>() as f64
+            ),
+            None => String::new(),
+        };
+        Error::OverBudget {
+            key: key.to_owned(),
+            message: format!(
+                "{key} = {}: {what} would take more than the budget's {} integrand evaluations \
+                 (the band integrals resolve very sharp peaks here){reached}",
+                shown(value),
+                figure(self.allowance as f64)
+            ),
+        }
+    }
 }
 
 #[cfg(test)]

@@ -272,6 +272,65 @@ pub fn integrate<F: FnMut(f64) -> f64>(
     abs_tol: f64,
     max_evals: usize,
 ) -> Integral {
+    let plan = Plan {
+        rel_tol,
+        abs_tol,
+        max_evals,
+        noise_factor: 0.0,
+    };
+    integrate_noisy(|x| (f(x), 0.0), segments, plan, || true)
+}
+
+/// The controls of [`integrate_noisy`].
+#[derive(Debug, Clone, Copy)]
+pub struct Plan {
+    /// Relative tolerance asked.
+    pub rel_tol: f64,
+    /// Absolute tolerance asked.
+    pub abs_tol: f64,
+    /// Most evaluations (about: a step of 30 may pass it).
+    pub max_evals: usize,
+    /// The relative tolerance is raised to this many times the largest relative noise of the
+    /// integrand's values seen so far.
+    pub noise_factor: f64,
+}
+
+/// As [`integrate`], for an integrand whose values are themselves estimates: `f(x)` gives the
+/// value and its relative error (its noise). The relative tolerance is raised to
+/// `plan.noise_factor` times the largest noise seen so far, since no rule resolves finer than
+/// its integrand is known; and the refinement stops, unconverged, as soon as `more()` says no
+/// (a work meter shared by several integrals). The first rule on each segment is always
+/// applied.
+///
+/// ```
+/// use groundvib_engine::quad::{integrate_noisy, Map, Plan};
+/// let seg = Map::Identity.segment(0.0, 1.0);
+/// let plan = Plan { rel_tol: 1e-12, abs_tol: 0.0, max_evals: 10_000, noise_factor: 2.0 };
+/// // A value known to 1e-3: the rule stops near that accuracy instead of at its cap.
+/// let mut i = 0u32;
+/// let r = integrate_noisy(|x: f64| { i += 1; (x * (1.0 + 1e-3 * (i as f64).sin()), 1e-3) }, &[seg], plan, || true);
+/// assert!(r.converged && r.evaluations < 1000 && (r.value - 0.5).abs() < 1e-3);
+/// ```
+pub fn integrate_noisy<F: FnMut(f64) -> (f64, f64)>(
+    mut f: F,
+    segments: &[Segment],
+    plan: Plan,
+    mut more: impl FnMut() -> bool,
+) -> Integral {
+    let Plan {
+        rel_tol,
+        abs_tol,
+        max_evals,
+        noise_factor,
+    } = plan;
+    let noise = core::cell::Cell::new(0.0f64);
+    let mut f = |x: f64| {
+        let (y, r) = f(x);
+        if r.is_finite() && r > noise.get() {
+            noise.set(r);
+        }
+        y
+    };
     let mut pieces: Vec<Piece> = Vec::with_capacity(segments.len() * 4);
     let mut evals = 0usize;
     for seg in segments.iter().filter(|s| s.t1 != s.t0) {
@@ -286,8 +345,8 @@ pub fn integrate<F: FnMut(f64) -> f64>(
     loop {
         let total: f64 = pieces.iter().map(|p| p.value).sum();
         let err: f64 = pieces.iter().map(|p| p.err).sum();
-        let target = abs_tol.max(rel_tol * total.abs());
-        if err <= target || evals + 30 > max_evals || pieces.is_empty() {
+        let target = abs_tol.max(rel_tol.max(noise_factor * noise.get()) * total.abs());
+        if err <= target || evals + 30 > max_evals || pieces.is_empty() || !more() {
             return Integral {
                 value: total,
                 abs_error: err,

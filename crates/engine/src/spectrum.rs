@@ -8,12 +8,14 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::budget::{Meter, INTEGRAL_MAX_EVALS};
 use crate::error::Error;
 use crate::model::ground::{Method, Model};
 use crate::model::train::TrainStream;
-use crate::quad::{integrate, Map};
+use crate::quad::{integrate_noisy, Map, Plan};
 use crate::tolerances::{
-    BAND_MAX_EVALS, BAND_REL_TOL, GROUND_REL_TOL, PEAK_REL_TOL, RAIL_BAND_POINTS_PER_DECADE,
+    BAND_MAX_EVALS, BAND_NOISE_FACTOR, BAND_REL_TOL, GROUND_REL_TOL, PEAK_REL_TOL,
+    RAIL_BAND_POINTS_PER_DECADE,
 };
 
 const TAU: f64 = core::f64::consts::TAU;
@@ -604,33 +606,113 @@ impl Model {
     ///
     /// # Errors
     /// [`Error::InvalidFrequencies`] if the band is not inside the engine's frequency range or
-    /// `f_lo >= f_hi`.
+    /// `f_lo >= f_hi`; [`Error::OverBudget`] (key `fmax`) if it would take more than the
+    /// default work budget's integrand evaluations ([`crate::budget::Meter`]).
     pub fn band_rms(&self, quantity: Quantity, f_lo: f64, f_hi: f64) -> Result<f64, Error> {
+        let mut meter = Meter::new(&crate::budget::Budget::default());
+        match self.band_rms_metered(quantity, f_lo, f_hi, &mut meter)? {
+            Some(rms) => Ok(rms),
+            None => Err(crate::assess::bands::over_bands(&meter, f_lo, f_hi)),
+        }
+    }
+
+    /// [`Model::band_rms`] and the eq. (6) integrand evaluations it took.
+    ///
+    /// # Errors
+    /// As [`Model::band_rms`].
+    pub fn band_rms_counted(
+        &self,
+        quantity: Quantity,
+        f_lo: f64,
+        f_hi: f64,
+    ) -> Result<(f64, u64), Error> {
+        let mut meter = Meter::with_allowance(u64::MAX);
+        let rms = self.band_rms_metered(quantity, f_lo, f_hi, &mut meter)?;
+        Ok((rms.unwrap_or(0.0), meter.used))
+    }
+
+    /// [`Model::band_rms`] on a work meter shared with other band integrals
+    /// ([`crate::budget::Meter`]): the integral starts only if the meter has room, and its
+    /// rule stops refining when the meter has none; `Ok(None)` then (the meter's `ran_out`
+    /// set), else the RMS, with the band and its evaluations noted in `meter.done`.
+    ///
+    /// The band's tolerance is no tighter than its integrand is known: where eq. (6) stops at
+    /// its attainable accuracy (a feature narrower than double precision resolves), its values
+    /// carry that relative noise, and a band rule asked for more spends its whole cap on the
+    /// noise (issue 26: 4,000 values of up to 20,000 evaluations each per band, 28 s for one
+    /// random set). [`BAND_NOISE_FACTOR`] times the largest relative error of the values seen
+    /// so far raises the tolerance, where that error is above eq. (6)'s own tolerance
+    /// [`GROUND_REL_TOL`].
+    ///
+    /// # Errors
+    /// As [`Model::band_rms`].
+    pub fn band_rms_metered(
+        &self,
+        quantity: Quantity,
+        f_lo: f64,
+        f_hi: f64,
+        meter: &mut Meter,
+    ) -> Result<Option<f64>, Error> {
         FrequencyGrid::log_spaced(f_lo, f_hi, 2)?;
+        if !meter.has_room() {
+            meter.ran_out = true;
+            return Ok(None);
+        }
         if self.trains().is_some() {
             // Lines: cell averages on a fine grid carry their power exactly.
             let decades = (f_hi / f_lo).log10();
             let points = ((RAIL_BAND_POINTS_PER_DECADE * decades).ceil() as usize).max(16);
+            meter.first_step = meter.first_step.max(points as u64 * INTEGRAL_MAX_EVALS);
             let grid = FrequencyGrid::log_spaced(f_lo, f_hi, points)?;
             let c = self.curve(&grid, quantity, Convention::OneSidedHz, Method::ClosedForm);
-            return Ok(c.band_rms(f_lo, f_hi));
+            let evals: u64 = c.evaluations.iter().map(|&e| e as u64).sum();
+            meter.add(evals);
+            meter.done.push((f_lo, f_hi, evals));
+            return Ok(Some(c.band_rms(f_lo, f_hi)));
         }
         let segs: Vec<_> = self
             .band_breaks(f_lo, f_hi)
             .windows(2)
             .map(|w| Map::Identity.segment(w[0], w[1]))
             .collect();
-        let r = integrate(
+        meter.first_step = meter.first_step.max(Meter::road_first_step(segs.len()));
+        let used = core::cell::Cell::new(meter.used);
+        let allowance = meter.allowance;
+        let plan = Plan {
+            rel_tol: BAND_REL_TOL,
+            abs_tol: 0.0,
+            max_evals: BAND_MAX_EVALS,
+            noise_factor: BAND_NOISE_FACTOR,
+        };
+        let r = integrate_noisy(
             |lnf| {
                 let f = lnf.exp();
-                self.psd_at(f, quantity, Convention::OneSidedHz) * f
+                let w = TAU * f;
+                let g = self.ground_displacement_psd(w);
+                used.set(used.get().saturating_add(g.evaluations as u64));
+                // Only a value known worse than eq. (6)'s own tolerance is noise to the band
+                // rule (its error estimates are otherwise far above its actual errors).
+                let rel = g.abs_error / g.value;
+                let noise = if g.value > 0.0 && rel > GROUND_REL_TOL {
+                    rel
+                } else {
+                    0.0
+                };
+                let y = g.value * quantity.factor(w) * Convention::OneSidedHz.factor() * f;
+                (y, noise)
             },
             &segs,
-            BAND_REL_TOL,
-            0.0,
-            BAND_MAX_EVALS,
+            plan,
+            || used.get() < allowance,
         );
-        Ok(r.value.max(0.0).sqrt())
+        let evals = used.get() - meter.used;
+        meter.used = used.get();
+        if !r.converged && !meter.has_room() {
+            meter.ran_out = true;
+            return Ok(None);
+        }
+        meter.done.push((f_lo, f_hi, evals));
+        Ok(Some(r.value.max(0.0).sqrt()))
     }
 
     /// Breakpoints (in `ln f`) of a band integral over `[f_lo, f_hi]` Hz: the ends and every

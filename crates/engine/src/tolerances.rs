@@ -36,6 +36,11 @@ pub const BROADSIDE_WIDTH_SIGMAS: f64 = 5.0;
 pub const TAIL_EXPONENT: f64 = 120.0;
 /// Relative accuracy of band-RMS integrals over frequency.
 pub const BAND_REL_TOL: f64 = 1e-7;
+/// A band-RMS integral's relative tolerance is at least this many times the relative error
+/// of its integrand, eq. (6), at the band's ends and middle (`Model::band_rms`): the rule
+/// cannot resolve a noise it is not told about, and a PSD known to 1e-3 gives its band's mean
+/// square to about as much.
+pub const BAND_NOISE_FACTOR: f64 = 2.0;
 /// Budget of PSD evaluations of one band-RMS integral.
 pub const BAND_MAX_EVALS: usize = 4_000;
 /// Relative accuracy of the vehicle's damped-mode polynomial roots.
@@ -182,6 +187,11 @@ pub const WEIGHT_FIELD: f64 = 10.0;
 /// Weight of one closed-form transform of eq. 5.1 (a complex square root and exponential;
 /// measured about 100 ns).
 pub const WEIGHT_TRANSFORM: f64 = 20.0;
+/// Weight of one integrand evaluation of eq. (6) inside a band-RMS integral (a vehicle
+/// frequency response and a closed-form field; measured 48 to 54 ns on the slowest random
+/// sets of `examples/bandcost.rs`, about 30 ns on the paper case): the band meter
+/// ([`crate::budget::Meter`]) allows `BUDGET_EVALUATIONS / WEIGHT_INTEGRAND` of them.
+pub const WEIGHT_INTEGRAND: f64 = 10.0;
 /// The work budget: most adaptive eq. (6) integrals (one per frequency of a curve, each at most
 /// [`GROUND_MAX_EVALS`] evaluations, typically 100 to 300 at about 30 ns): 1e6 is a few seconds
 /// of one core on ordinary inputs (the default `psd --vary … --samples 200` is 1e5).

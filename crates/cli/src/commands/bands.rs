@@ -3,7 +3,7 @@
 use std::fmt::Write as _;
 
 use groundvib_engine::assess::bands::{
-    level_why, margin_why, model_band_rms, velocity_level_db, V_REF_ISO_M_S, V_REF_VDB_M_S,
+    band_levels, level_why, margin_why, velocity_level_db, V_REF_ISO_M_S, V_REF_VDB_M_S,
 };
 use groundvib_engine::assess::criteria::Criterion;
 use groundvib_engine::assess::solve::{criterion_margin, Margin};
@@ -29,18 +29,18 @@ pub fn run(a: &BandsArgs) -> Result<Output, Failure> {
     let criteria = params::criteria_of(&a.criteria, file.as_ref())?;
     let (lo, hi) = a.band.or(ASSESS_BAND_HZ);
     // A mix: the total's bands and overall level, from its independent streams' mean squares.
-    let (bands, overall) = match &mix {
-        Some(m) => (
-            m.third_octave_rms(Quantity::Velocity, lo, hi),
-            m.band_rms(Quantity::Velocity, lo, hi),
-        ),
-        None => (
-            model_band_rms(&model, Quantity::Velocity, lo, hi),
-            model.band_rms(Quantity::Velocity, lo, hi),
-        ),
+    let models = match &mix {
+        Some(m) => m.models(),
+        None => vec![model],
     };
-    let band_error = |e: Error| Failure::Input(format!("--fmin/--fmax: {e}"));
-    let (bands, overall) = (bands.map_err(band_error)?, overall.map_err(band_error)?);
+    let budget = a.model.params.work_budget()?;
+    let (bands, overall) =
+        band_levels(&models, Quantity::Velocity, lo, hi, &budget).map_err(|e| match e {
+            Error::OverBudget { .. } => {
+                Failure::Input(format!("--fmax: {}", crate::output::over_budget(&e)))
+            }
+            e => Failure::Input(format!("--fmin/--fmax: {e}")),
+        })?;
     let verdicts: Vec<(&Criterion, Margin)> = criteria
         .iter()
         .map(|c| (*c, criterion_margin(c, &bands, overall)))

@@ -168,3 +168,53 @@ fn the_tiniest_damping_is_quick() {
         );
     }
 }
+
+/// `--set KEY=VALUE` pairs of a comma-separated set.
+fn sets(set: &str) -> Vec<String> {
+    set.split(',')
+        .flat_map(|kv| ["--set".to_owned(), kv.to_owned()])
+        .collect()
+}
+
+/// "Nine random valid sets were still running at 90 s": the slowest of `examples/bandcost.rs`.
+/// Seed 26's slowest (27 s before: its band rules chased eq. (6)'s rounding noise) finishes
+/// with finite levels; seed 7's second (33 s before: real structure, 2e8 evaluations by 45 Hz)
+/// is refused by the band meter in one line naming `--fmax` (here on a twentieth of the
+/// budget, so that the refusal comes in a fraction of a second; at the default budget it
+/// comes after about 10 s of one core, docs/performance.md).
+#[test]
+fn random_extreme_band_sets_finish_or_are_refused() {
+    let noisy = sets(
+        "v=1e6,u0=9.874252404981921e-1,sigma_m1=8.785817197920839e-3,w0=2.096830909352011e-2,\
+         omega1=2.196690802403077e-3,omega2=1e-6,xi1=1e2,xi2=5.6409204179168834e-8,\
+         s_y0=1.1358795369045898e-22,gamma0=1e9,n=2.753046089853372e0,v_r=1e9,\
+         rho=1.6692868186344192e-11,k=1e3,damping=2.868756523826938e-7,a=1.4149293350090744e2",
+    );
+    let mut args: Vec<&str> = vec!["bands", "--format", "json"];
+    args.extend(noisy.iter().map(String::as_str));
+    let (stdout, _) = ok(&args);
+    let v: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    let bands = v["bands"].as_array().unwrap();
+    assert_eq!(bands.len(), 20, "{stdout}");
+    assert!(bands
+        .iter()
+        .all(|b| b["rms"].as_f64().is_some_and(f64::is_finite)));
+    let sharp = sets(
+        "v=1e6,u0=8.806027693519313e4,w0=1.990365740328476e-6,mu=7.67443294793045e-5,\
+         omega1=2.1053396641253826e3,omega2=1.2045171179365674e1,xi2=4.4228031698717696e-9,\
+         s_y0=7.768896741746802e1,gamma0=2.0204445835857555e-8,n=2.662875251021488e-9,\
+         k=2.423978466768491e-3,a=1e-6",
+    );
+    let mut args: Vec<&str> = vec!["bands", "--budget", "0.05"];
+    args.extend(sharp.iter().map(String::as_str));
+    input_error(
+        &args,
+        &[
+            "--fmax",
+            "fmax = 80",
+            "integrand evaluations",
+            "a lower fmax takes less",
+            "--budget",
+        ],
+    );
+}

@@ -10,6 +10,7 @@
 
 use serde::Serialize;
 
+use crate::budget::{Budget, Meter};
 use crate::error::Error;
 use crate::spectrum::{Curve, Quantity, F_MAX_HZ, F_MIN_HZ};
 use crate::Model;
@@ -112,25 +113,105 @@ pub struct BandRms {
 }
 
 /// One-third-octave band RMS of the model's `quantity` in the bands of `[f_lo, f_hi]`, each by
-/// the accurate frequency quadrature of [`Model::band_rms`] over the band edges.
+/// the accurate frequency quadrature of [`Model::band_rms`] over the band edges, within the
+/// default work budget ([`band_levels`]).
 ///
 /// # Errors
-/// As [`third_octave_bands`]; bands whose edges fall outside the engine's range are dropped.
+/// As [`third_octave_bands`]; bands whose edges fall outside the engine's range are dropped;
+/// [`Error::OverBudget`] (key `fmax`) as [`band_levels`].
 pub fn model_band_rms(
     model: &Model,
     quantity: Quantity,
     f_lo: f64,
     f_hi: f64,
 ) -> Result<Vec<BandRms>, Error> {
+    let mut meter = Meter::new(&Budget::default());
+    model_band_rms_metered(model, quantity, f_lo, f_hi, &mut meter)
+}
+
+/// [`model_band_rms`] on a work meter shared with other band integrals.
+///
+/// # Errors
+/// As [`model_band_rms`]; [`Error::OverBudget`] when the meter runs out ([`over_bands`]).
+pub fn model_band_rms_metered(
+    model: &Model,
+    quantity: Quantity,
+    f_lo: f64,
+    f_hi: f64,
+    meter: &mut Meter,
+) -> Result<Vec<BandRms>, Error> {
     let mut out = Vec::new();
     for band in third_octave_bands(f_lo, f_hi)? {
         if band.lower_hz < F_MIN_HZ || band.upper_hz > F_MAX_HZ {
             continue;
         }
-        let rms = model.band_rms(quantity, band.lower_hz, band.upper_hz)?;
+        let Some(rms) = model.band_rms_metered(quantity, band.lower_hz, band.upper_hz, meter)?
+        else {
+            return Err(over_bands(meter, f_lo, f_hi));
+        };
         out.push(BandRms { band, rms });
     }
     Ok(out)
+}
+
+/// The refusal of band levels over `[f_lo, f_hi]` Hz whose meter ran out: the upper end of
+/// the range (`fmax`) drives the number of bands.
+pub fn over_bands(meter: &Meter, f_lo: f64, f_hi: f64) -> Error {
+    let what = format!(
+        "the band levels of {} to {} Hz",
+        crate::format::shortest(f_lo),
+        crate::format::shortest(f_hi)
+    );
+    meter.refusal(&what, "fmax", f_hi)
+}
+
+/// The one-third-octave band RMS of the total of `models` (independent streams: per band
+/// `√Σ rms²`) in the bands of `[f_lo, f_hi]` and the overall RMS over the range, all on one
+/// work meter within `budget` (what `groundvib bands`, the report and the page's bands panel
+/// compute).
+///
+/// # Errors
+/// As [`model_band_rms`]; [`Error::OverBudget`] (key `fmax`) when the band integrals would
+/// take more than the budget's integrand evaluations ([`Meter`]), after at most
+/// [`Meter::bound`] of them.
+pub fn band_levels(
+    models: &[Model],
+    quantity: Quantity,
+    f_lo: f64,
+    f_hi: f64,
+    budget: &Budget,
+) -> Result<(Vec<BandRms>, f64), Error> {
+    let mut meter = Meter::new(budget);
+    band_levels_metered(models, quantity, (f_lo, f_hi), &mut meter)
+}
+
+/// [`band_levels`] on a given meter (for the tests, which read its count afterwards).
+///
+/// # Errors
+/// As [`band_levels`].
+pub fn band_levels_metered(
+    models: &[Model],
+    quantity: Quantity,
+    (f_lo, f_hi): (f64, f64),
+    meter: &mut Meter,
+) -> Result<(Vec<BandRms>, f64), Error> {
+    let mut bands: Vec<BandRms> = Vec::new();
+    let mut ms = 0.0;
+    for (i, m) in models.iter().enumerate() {
+        let b = model_band_rms_metered(m, quantity, f_lo, f_hi, meter)?;
+        if i == 0 {
+            bands = b;
+        } else {
+            for (a, x) in bands.iter_mut().zip(&b) {
+                a.rms = a.rms.hypot(x.rms);
+            }
+        }
+        let Some(rms) = m.band_rms_metered(quantity, f_lo, f_hi, meter)? else {
+            return Err(over_bands(meter, f_lo, f_hi));
+        };
+        ms += rms * rms;
+    }
+    Ok((bands, ms.sqrt()))
 }
 
 /// One-third-octave band RMS from a sampled curve ([`Curve::band_rms`]: power law between

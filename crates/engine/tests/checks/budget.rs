@@ -74,6 +74,93 @@ proptest! {
     }
 }
 
+proptest! {
+    #![proptest_config(ProptestConfig { cases: cases(48), ..ProptestConfig::default() })]
+
+    /// Band levels (one-third-octave bands and the overall RMS, of one model or a mix of two)
+    /// over random valid parameters and band ranges, on a meter of a random allowance: the
+    /// eq. (6) integrand evaluations counted never exceed the meter's bound (its allowance
+    /// plus one integral's first step), and a meter run out is a refusal naming `fmax`, never
+    /// a value.
+    #[test]
+    fn band_levels_never_do_more_than_their_bound(
+        raw in valid_raw(),
+        other in valid_raw(),
+        two in any::<bool>(),
+        lo in (1e-2f64.ln()..1e3f64.ln()).prop_map(f64::exp),
+        decades in 0.2f64..2.0,
+        allowance in (1e4f64.ln()..3e6f64.ln()).prop_map(f64::exp),
+    ) {
+        use groundvib_engine::assess::bands::band_levels_metered;
+        use groundvib_engine::budget::Meter;
+        use groundvib_engine::Quantity;
+        let mut models = vec![Model::new(&Params::new(raw).expect("valid"))];
+        if two {
+            models.push(Model::new(&Params::new(other).expect("valid")));
+        }
+        let hi = (lo * 10f64.powf(decades)).min(1e4);
+        let mut meter = Meter::with_allowance(allowance as u64);
+        let r = band_levels_metered(&models, Quantity::Velocity, (lo, hi), &mut meter);
+        prop_assert!(meter.used <= meter.bound(), "{} > {}", meter.used, meter.bound());
+        match r {
+            Ok((bands, overall)) => {
+                prop_assert!(!meter.ran_out);
+                prop_assert!(overall.is_finite() && bands.iter().all(|b| b.rms.is_finite()));
+            }
+            Err(Error::OverBudget { key, message }) => {
+                prop_assert!(meter.ran_out);
+                prop_assert_eq!(key.as_str(), "fmax");
+                prop_assert!(message.contains("fmax = "), "{message}");
+            }
+            Err(e) => prop_assert!(false, "unexpected {e}"),
+        }
+    }
+}
+
+/// The slowest random set of `examples/bandcost.rs` (seed 26; 27 s of `groundvib bands`
+/// before): eq. (6) there is known only to 1e-4 to 1e-2 (its peaks are narrower than double
+/// precision resolves), and the band rules asked 1e-7 of it. They now stop at the noise, and
+/// the band levels fit the default budget's meter with room to spare.
+#[test]
+fn the_noisy_band_set_fits_its_meter() {
+    use groundvib_engine::assess::bands::band_levels_metered;
+    use groundvib_engine::budget::Meter;
+    use groundvib_engine::Quantity;
+    let set = [
+        ("v", 1e6),
+        ("u0", 9.874252404981921e-1),
+        ("sigma_m1", 8.785817197920839e-3),
+        ("w0", 2.096830909352011e-2),
+        ("omega1", 2.196690802403077e-3),
+        ("omega2", 1e-6),
+        ("xi1", 1e2),
+        ("xi2", 5.6409204179168834e-8),
+        ("s_y0", 1.1358795369045898e-22),
+        ("gamma0", 1e9),
+        ("n", 2.753046089853372),
+        ("v_r", 1e9),
+        ("rho", 1.6692868186344192e-11),
+        ("k", 1e3),
+        ("damping", 2.868756523826938e-7),
+        ("a", 1.4149293350090744e2),
+    ];
+    let mut p = Params::paper();
+    for (k, x) in set {
+        p = p.with(k, x).unwrap();
+    }
+    let mut meter = Meter::new(&Budget::default());
+    let (bands, overall) = band_levels_metered(
+        &[Model::new(&p)],
+        Quantity::Velocity,
+        (1.0, 80.0),
+        &mut meter,
+    )
+    .unwrap();
+    assert!(overall.is_finite() && bands.len() == 20, "{bands:?}");
+    // It took 5.1e8 evaluations; now under a third of the meter's 2e8.
+    assert!(meter.used < meter.allowance / 3, "{meter:?}");
+}
+
 /// The reproducers are refused at once, naming the parameter and a value that fits;
 /// the default run fits.
 #[test]
