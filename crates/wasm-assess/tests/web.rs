@@ -397,10 +397,14 @@ fn uncertainty_binding_answers_and_names_bad_ranges() {
     // parameter and a value that fits, before anything is allocated (issue 26).
     let e = simulate_batch(obj(&[("v_r", 1e-6.into())]), JsValue::NULL, sim(&[])).unwrap_err();
     assert_eq!(error_key(&e).as_deref(), Some("v_r"), "{}", message(&e));
+    // In the page's words: what to change on the page, not a budget it cannot raise.
+    let m = message(&e);
     assert!(
-        message(&e).contains("work budget") && message(&e).contains("would fit"),
-        "{}",
-        message(&e)
+        m.starts_with("Too much work for the page at once: v_r = 0.000001")
+            && m.contains("On the page, set Rayleigh wave velocity (v_R) to ")
+            && !m.contains("raise")
+            && !m.contains("--budget"),
+        "{m}"
     );
 }
 

@@ -49,10 +49,50 @@ impl Failure {
 impl core::fmt::Display for Failure {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         match self {
+            Self::Input(Error::OverBudget { key, message }) => {
+                f.write_str(&page_over_budget(key, message))
+            }
             Self::Input(e) => e.fmt(f),
             Self::State(m) | Self::Canvas(m) => f.write_str(m),
         }
     }
+}
+
+/// A refusal by the work budget in the page's words: the engine's account of the cost and
+/// what to change on the page (the page has no budget to raise, unlike the command line's
+/// `--budget`): the control of `key` and the value of it that fits, when the engine gives one.
+pub fn page_over_budget(key: &str, message: &str) -> String {
+    // The engine's message ends "…; KEY = FIT would fit" when a value fits.
+    let fit = message
+        .rsplit_once(&format!("{key} = "))
+        .and_then(|(_, t)| t.strip_suffix(" would fit"))
+        .map(str::to_owned);
+    let advice = match (key, &fit) {
+        ("realisations", Some(x)) => format!(
+            "On the page, lower the number of realisations to {x} (or fewer) and simulate again."
+        ),
+        ("samples", Some(x)) => {
+            format!("On the page, lower Samples N to {x} (or fewer) and compute again.")
+        }
+        ("fmax", _) => "On the page, move a damping slider (soil damping D, the damping ratios \
+             ξ1 and ξ2) or the speed back from the end of its range: the panel cannot resolve \
+             peaks this sharp within its time. The command line's groundvib bands computes it \
+             with a larger budget."
+            .to_owned(),
+        (k, x) => match (spec(k), x) {
+            (Ok(s), Some(x)) => format!(
+                "On the page, set {} ({}) to {x} {} and try again.",
+                s.description, s.symbol, s.unit
+            ),
+            (Ok(s), None) => format!(
+                "On the page, move {} ({}) back from the end of its range.",
+                s.description, s.symbol
+            ),
+            _ => "On the page, move the last changed value back from the end of its range."
+                .to_owned(),
+        },
+    };
+    format!("Too much work for the page at once: {message}. {advice}")
 }
 
 /// A [`Failure::State`] (no curve yet, a finished reader, …).
@@ -301,5 +341,39 @@ impl From<&ParamSpec> for SpecJs {
             allowed: s.allowed,
             reason: s.reason,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::page_over_budget;
+    use groundvib_engine::budget::Budget;
+    use groundvib_engine::model::simulation::Simulation;
+    use groundvib_engine::{Error, Params};
+
+    #[test]
+    fn the_page_says_what_to_change_on_the_page() {
+        let p = Params::paper().with("u0", 1e-3).unwrap();
+        let sim = Simulation::new(&p, 4096.0, 30.0).unwrap();
+        let Err(Error::OverBudget { key, message }) = sim.check_budget(1, &Budget::default())
+        else {
+            panic!("u0 = 1e-3 fits")
+        };
+        let m = page_over_budget(&key, &message);
+        assert!(
+            m.contains("On the page, set Mean axle spacing (u0) to "),
+            "{m}"
+        );
+        assert!(m.ends_with(" m and try again."), "{m}");
+        assert!(!m.contains("raise") && !m.contains("--budget"), "{m}");
+        let sim = Simulation::new(&Params::paper(), 4096.0, 30.0).unwrap();
+        let Err(Error::OverBudget { key, message }) = sim.check_budget(4096, &Budget::default())
+        else {
+            panic!("4096 realisations fit")
+        };
+        let m = page_over_budget(&key, &message);
+        assert!(m.contains("lower the number of realisations to "), "{m}");
+        let m = page_over_budget("fmax", "fmax = 100: the band levels …");
+        assert!(m.contains("damping slider"), "{m}");
     }
 }

@@ -3,10 +3,11 @@
 use groundvib_chart::palette::{self, hex};
 use groundvib_chart::{Bars, Chart, Dash, Legend, Line};
 use groundvib_engine::assess::bands::{
-    model_band_rms, velocity_level_db, BandRms, V_REF_ISO_M_S, V_REF_VDB_M_S,
+    model_band_rms_metered, over_bands, velocity_level_db, BandRms, V_REF_ISO_M_S, V_REF_VDB_M_S,
 };
 use groundvib_engine::assess::criteria::{Criterion, Shape};
 use groundvib_engine::assess::solve::criterion_margin;
+use groundvib_engine::budget::{Budget, Meter};
 use groundvib_engine::format::sig4;
 use groundvib_engine::model::mix::Mix;
 use groundvib_engine::spectrum::F_MAX_HZ;
@@ -86,23 +87,59 @@ pub(crate) enum Source<'a> {
 }
 
 impl Source<'_> {
-    /// The one-third-octave band RMS of `q` in the bands of `[lo, hi]` by the engine's
-    /// accurate band quadrature (`model_band_rms`, `Mix::third_octave_rms`): the same calls
-    /// as the summary's report (`Report::build`, `Report::build_mix`) and `groundvib bands`.
-    fn bands(self, q: Quantity, lo: f64, hi: f64) -> Result<Vec<BandRms>, Error> {
+    /// The streams whose independent mean squares add to the bands' (one for a single model).
+    fn models(self) -> Vec<Model> {
         match self {
-            Source::One(m) => model_band_rms(m, q, lo, hi),
-            Source::Mix(m) => m.third_octave_rms(q, lo, hi),
+            Source::One(m) => vec![m.clone()],
+            Source::Mix(m) => m.models(),
         }
     }
+}
 
-    /// The RMS of `q` over `[lo, hi]` (`Model::band_rms`, `Mix::band_rms`).
-    fn overall(self, q: Quantity, lo: f64, hi: f64) -> Result<f64, Error> {
-        match self {
-            Source::One(m) => m.band_rms(q, lo, hi),
-            Source::Mix(m) => m.band_rms(q, lo, hi),
+/// The page's work budget for the bands panel: a fifth of the default (the command line's),
+/// so that the panel's worker, slower than native code, answers or refuses within a few
+/// seconds.
+const PAGE_BAND_BUDGET: f64 = 0.2;
+
+/// The one-third-octave band RMS of `q` in the bands of `[lo, hi]` of the streams' total by the
+/// engine's accurate band quadrature on `meter` (`model_band_rms_metered`, per band `√Σ rms²`
+/// as `Mix::third_octave_rms`): the same numbers as the summary's report and `groundvib bands`.
+fn bands_of(
+    models: &[Model],
+    q: Quantity,
+    (lo, hi): (f64, f64),
+    meter: &mut Meter,
+) -> Result<Vec<BandRms>, Error> {
+    let mut out: Vec<BandRms> = Vec::new();
+    for (i, m) in models.iter().enumerate() {
+        let b = model_band_rms_metered(m, q, lo, hi, meter)?;
+        if i == 0 {
+            out = b;
+        } else {
+            for (a, x) in out.iter_mut().zip(&b) {
+                a.rms = a.rms.hypot(x.rms);
+            }
         }
     }
+    Ok(out)
+}
+
+/// The RMS of `q` over `[lo, hi]` of the streams' total on `meter` (`Model::band_rms`,
+/// `Mix::band_rms`).
+fn overall_of(
+    models: &[Model],
+    q: Quantity,
+    (lo, hi): (f64, f64),
+    meter: &mut Meter,
+) -> Result<f64, Error> {
+    let mut ms = 0.0;
+    for m in models {
+        let Some(rms) = m.band_rms_metered(q, lo, hi, meter)? else {
+            return Err(over_bands(meter, lo, hi));
+        };
+        ms += rms * rms;
+    }
+    Ok(ms.sqrt())
 }
 
 /// The bands panel's numbers for the plotted range of `curve`: the bands whose centres lie in
@@ -111,8 +148,12 @@ impl Source<'_> {
 fn bands(source: Source<'_>, curve: &Curve, ids: &[String]) -> Result<BandsJs, Error> {
     let f = &curve.frequency_hz;
     let band_hz = [f[0], f[f.len() - 1].min(F_MAX_HZ)];
-    let ba = source.bands(Quantity::Acceleration, band_hz[0], band_hz[1])?;
-    let bv = source.bands(Quantity::Velocity, band_hz[0], band_hz[1])?;
+    let models = source.models();
+    let budget = Budget::scaled(PAGE_BAND_BUDGET).unwrap_or_default();
+    let mut meter = Meter::new(&budget);
+    let range = (band_hz[0], band_hz[1]);
+    let ba = bands_of(&models, Quantity::Acceleration, range, &mut meter)?;
+    let bv = bands_of(&models, Quantity::Velocity, range, &mut meter)?;
     if ba.is_empty() {
         return Err(Error::InvalidFrequencies {
             message: "no one-third-octave band fits in the plotted frequency range".into(),
@@ -133,7 +174,7 @@ fn bands(source: Source<'_>, curve: &Curve, ids: &[String]) -> Result<BandsJs, E
         })
         .collect();
     let covered_hz = [rows[0].lower_hz, rows[rows.len() - 1].upper_hz];
-    let overall = source.overall(Quantity::Velocity, band_hz[0], band_hz[1])?;
+    let overall = overall_of(&models, Quantity::Velocity, range, &mut meter)?;
     let overall_vdb = velocity_level_db(overall, V_REF_VDB_M_S);
     let mut results = Vec::new();
     let mut k = 0;
