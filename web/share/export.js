@@ -97,6 +97,12 @@ export const VIEW_FIELDS = ["mode", "railway", "quantity", "spectrum", "scale", 
 
 const kind = (x) => (x === null ? "null" : Array.isArray(x) ? "an array" : typeof x);
 
+/** A name or value the user gave, for a message: cut to 80 characters with "…" (as the engine's readers do). */
+export function cut(s) {
+  const t = String(s);
+  return t.length > 80 ? `${t.slice(0, 80)}… (${t.length} characters)` : t;
+}
+
 /**
  * Read a parameter file's text as the CLI does; returns {params (complete, validated), view
  * (the file's "view" object, unread, or null)}. Throws an Error naming the file and, where
@@ -134,10 +140,10 @@ export function readParamsJson(text, name, validate, describe = (e) => (e && e.m
 export function readView(view, ctx) {
   const { params, validate, validateRail, limits, defaults, railDefaults, checkPick, describe } = ctx;
   const unknown = Object.keys(view).filter((k) => !VIEW_FIELDS.includes(k));
-  if (unknown.length) throw new Error(`unknown view field “${unknown[0]}” (known: ${VIEW_FIELDS.join(", ")})`);
+  if (unknown.length) throw new Error(`unknown view field “${cut(unknown[0])}” (known: ${VIEW_FIELDS.join(", ")})`);
   const one = (field, choices, fallback) => {
     const x = view[field] === undefined ? fallback : view[field];
-    if (!choices.includes(x)) throw new Error(`view.${field} is one of ${choices.join(", ")}, found ${JSON.stringify(x)}`);
+    if (!choices.includes(x)) throw new Error(`view.${field} is one of ${choices.join(", ")}, found ${cut(JSON.stringify(x))}`);
     return x;
   };
   const mode = one("mode", ["road", "rail"], "road");
@@ -184,7 +190,7 @@ export function readView(view, ctx) {
   const traffic = view.traffic === undefined ? {} : object(view.traffic, "view.traffic");
   const axles = traffic.axles === undefined ? limits.axles_default : traffic.axles;
   if (limits.axles_max !== undefined && !(Number.isInteger(axles) && axles >= 1 && axles <= limits.axles_max)) {
-    throw new Error(`view.traffic.axles: axles per vehicle must be a whole number from 1 to ${limits.axles_max}, found ${JSON.stringify(axles)}`);
+    throw new Error(`view.traffic.axles: axles per vehicle must be a whole number from 1 to ${limits.axles_max}, found ${cut(JSON.stringify(axles))}`);
   }
   const out = { mode, railway, quantity, spectrum, db: scale === "db", pick, pins, receivers };
   if (axles !== undefined) out.axles = axles;
@@ -201,11 +207,11 @@ export function readView(view, ctx) {
   const ids = view.criteria === undefined || view.criteria === null ? [] : view.criteria;
   if (!Array.isArray(ids)) throw new Error(`view.criteria must be a list of criterion ids, found ${kind(ids)}`);
   ids.forEach((id, i) => {
-    if (!known.includes(id)) throw new Error(`view.criteria[${i}] = ${JSON.stringify(id)}: not a criterion; the criteria are ${known.join(", ")}`);
+    if (!known.includes(id)) throw new Error(`view.criteria[${i}] = ${cut(JSON.stringify(id))}: not a criterion; the criteria are ${known.join(", ")}`);
   });
   out.criteria = known.filter((id) => ids.includes(id));
   const solve = view.solve_criterion === undefined ? null : view.solve_criterion;
-  if (solve !== null && !known.includes(solve)) throw new Error(`view.solve_criterion = ${JSON.stringify(solve)}: not a criterion; the criteria are ${known.join(", ")}`);
+  if (solve !== null && !known.includes(solve)) throw new Error(`view.solve_criterion = ${cut(JSON.stringify(solve))}: not a criterion; the criteria are ${known.join(", ")}`);
   out.solveCriterion = solve;
   return out;
 }

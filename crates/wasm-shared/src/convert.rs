@@ -4,6 +4,7 @@
 
 use groundvib_engine::model::railway::{not_a_number, RailwayConfig};
 use groundvib_engine::params::{spec, ParamSpec};
+use groundvib_engine::tolerances::ECHO_MAX_CHARS;
 use groundvib_engine::{Error, Params, RawParams};
 use serde::de::{DeserializeOwned, Visitor};
 use serde::{Deserializer, Serialize};
@@ -130,6 +131,20 @@ pub fn to_js_error(e: impl Into<Failure>) -> JsValue {
     err.into()
 }
 
+/// `s` cut to [`ECHO_MAX_CHARS`] characters with "…" and its length, for echoing a name or a
+/// value the user gave (as the command line's readers do).
+pub fn cut(s: &str) -> String {
+    let n = s.chars().count();
+    if n > ECHO_MAX_CHARS {
+        format!(
+            "{}… ({n} characters)",
+            s.chars().take(ECHO_MAX_CHARS).collect::<String>()
+        )
+    } else {
+        s.to_owned()
+    }
+}
+
 /// A value for a message: its text, or its debug form.
 fn shown(value: &JsValue) -> String {
     value.as_string().unwrap_or_else(|| format!("{value:?}"))
@@ -166,10 +181,18 @@ fn read_params(obj: &JsValue) -> Result<Params, Error> {
             ));
         }
         for (key, value) in entries(obj) {
-            spec(&key)?;
+            // A name or value the user gave is echoed cut (a 200 000-character key from an
+            // imported file was written back whole into the page's message).
+            spec(&key).map_err(|e| match e {
+                Error::UnknownKey { known, .. } => Error::UnknownKey {
+                    key: cut(&key),
+                    known,
+                },
+                e => e,
+            })?;
             let x = value.as_f64().ok_or_else(|| Error::NotANumber {
                 key: key.clone(),
-                text: shown(&value),
+                text: cut(&shown(&value)),
             })?;
             raw.set(&key, x)?;
         }
@@ -375,5 +398,16 @@ mod tests {
         assert!(m.contains("lower the number of realisations to "), "{m}");
         let m = page_over_budget("fmax", "fmax = 100: the band levels …");
         assert!(m.contains("damping slider"), "{m}");
+    }
+
+    #[test]
+    fn an_echo_is_cut() {
+        let long = "k".repeat(200_000);
+        let c = super::cut(&long);
+        assert!(
+            c.len() < 120 && c.contains('…') && c.contains("200000 characters"),
+            "{c}"
+        );
+        assert_eq!(super::cut("v"), "v");
     }
 }
