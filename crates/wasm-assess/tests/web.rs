@@ -400,7 +400,7 @@ fn uncertainty_binding_answers_and_names_bad_ranges() {
     // In the page's words: what to change on the page, not a budget it cannot raise.
     let m = message(&e);
     assert!(
-        m.starts_with("Too much work for the page at once: v_r = 0.000001")
+        m.starts_with("Too much work for the page at once: v_r = 1e-6:")
             && m.contains("On the page, set Rayleigh wave velocity (v_R) to ")
             && !m.contains("raise")
             && !m.contains("--budget"),
