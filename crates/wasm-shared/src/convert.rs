@@ -93,7 +93,16 @@ pub fn page_over_budget(key: &str, message: &str) -> String {
                 .to_owned(),
         },
     };
-    format!("Too much work for the page at once: {message}. {advice}")
+    // The page has no budget of its own to raise and no band range to narrow: its limit, in
+    // its words, and no advice about the command line's options.
+    let mut said = message.replace("the budget's", "the page's limit of");
+    if key == "fmax" {
+        if let Some((_, rest)) = said.split_once(": ") {
+            said = rest.to_owned();
+        }
+        said = said.replace(", and a lower fmax takes less", "");
+    }
+    format!("Too much work for the page at once: {said}. {advice}")
 }
 
 /// A [`Failure::State`] (no curve yet, a finished reader, …).
@@ -396,8 +405,14 @@ mod tests {
         };
         let m = page_over_budget(&key, &message);
         assert!(m.contains("lower the number of realisations to "), "{m}");
-        let m = page_over_budget("fmax", "fmax = 100: the band levels …");
-        assert!(m.contains("damping slider"), "{m}");
+        let m = page_over_budget(
+            "fmax",
+            "fmax = 100: the band levels of 0.5 to 100 Hz would take more than the budget's 4e7 \
+             integrand evaluations; the bands up to 8.9 Hz took 3e7 of them, and a lower fmax \
+             takes less",
+        );
+        assert!(m.contains("damping slider") && !m.contains("fmax"), "{m}");
+        assert!(m.contains("the page's limit of 4e7"), "{m}");
     }
 
     #[test]

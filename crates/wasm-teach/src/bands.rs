@@ -96,10 +96,11 @@ impl Source<'_> {
     }
 }
 
-/// The page's work budget for the bands panel: a fifth of the default (the command line's),
-/// so that the panel's worker, slower than native code, answers or refuses within a few
-/// seconds.
-const PAGE_BAND_BUDGET: f64 = 0.2;
+/// The page's work budget for the bands panel: half the default (the command line's), so that
+/// the panel's worker, slower than native code, answers or refuses within several seconds
+/// (1e8 integrand evaluations; a fifth refused the soil damping slider at its end, 1e-15 s,
+/// whose acceleration and velocity bands take about 8e7).
+const PAGE_BAND_BUDGET: f64 = 0.5;
 
 /// The one-third-octave band RMS of `q` in the bands of `[lo, hi]` of the streams' total by the
 /// engine's accurate band quadrature on `meter` (`model_band_rms_metered`, per band `√Σ rms²`
