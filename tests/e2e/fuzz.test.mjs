@@ -9,8 +9,8 @@
 // overrides. Counts: CASES below (docs/testing.md, "The page, fuzzed").
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { readFile } from "node:fs/promises";
-import { ROOT, VIEWPORT, commit, openPage, settle } from "./helpers.mjs";
+import { mkdir, readFile, writeFile } from "node:fs/promises";
+import { OUT, ROOT, VIEWPORT, commit, openPage, settle } from "./helpers.mjs";
 
 const SEED = Number(process.env.FUZZ_SEED || (VIEWPORT === "phone" ? 2026 : 26));
 const CASES = { records: 50, imports: 60, fragments: 60 };
@@ -33,6 +33,7 @@ const pick = (xs) => xs[int(xs.length)];
 let session, page;
 
 before(async () => {
+  await mkdir(OUT, { recursive: true });
   session = await openPage();
   page = session.page;
 });
@@ -277,4 +278,47 @@ test("every parameter's box at both ends of its range and just past them, and ev
       await alive(`${key} slider at its ${end}`, errors);
     }
   }
+});
+
+// ---- the bands panel at the sharpest sets ----------------------------------------------
+
+test("the bands panel at the slowest random sets of the band quadrature: drawn, or refused in the page's words", async () => {
+  // The slowest sets of examples/bandcost.rs (docs/performance.md) and the tiniest soil
+  // damping; target/e2e/fuzz-bands.json keeps what the panel said and how long it took.
+  const sets = [
+    { v: 1e6, u0: 0.9874252404981921, sigma_m1: 0.008785817197920839, w0: 0.02096830909352011, omega1: 0.002196690802403077, omega2: 1e-6, xi1: 100, xi2: 5.6409204179168834e-8, s_y0: 1.1358795369045898e-22, gamma0: 1e9, n: 2.753046089853372, v_r: 1e9, rho: 1.6692868186344192e-11, k: 1000, damping: 2.868756523826938e-7, a: 141.49293350090744 },
+    { v: 2.3763053559753903e-6, u0: 13.817201162311695, sigma_m1: 0, w0: 0.0029180325788419207, mu: 1.4171058133064869e-5, omega1: 1e-6, xi1: 3.3543349479428657, xi2: 2.4891117009886233e-5, s_y0: 4.909200566091152e-19, gamma0: 1e-9, n: 8.172316788627079e-4, rho: 1e-12, damping: 1e-15, a: 1e9 },
+    { damping: 1e-15 },
+    { v: 1e6, u0: 88060.27693519313, w0: 1.990365740328476e-6, mu: 7.67443294793045e-5, omega1: 2105.3396641253826, omega2: 12.045171179365674, xi2: 4.4228031698717696e-9, s_y0: 77.68896741746802, gamma0: 2.0204445835857555e-8, n: 2.662875251021488e-9, k: 0.002423978466768491, a: 1e-6 },
+  ];
+  await page.evaluate(() => {
+    document.getElementById("bands").open = true;
+  });
+  const answers = [];
+  for (const [i, set] of sets.entries()) {
+    const errors = session.consoleErrors.length;
+    const t0 = Date.now();
+    await importJson(JSON.stringify(set), `bands set ${i}`);
+    assert.equal(await page.isVisible("#import-error"), false, `bands set ${i} is valid`);
+    // the panel answers: bars, or one line saying why not
+    await settle(page);
+    await settle(page);
+    const said = await page.textContent("#criteria-result");
+    const status = await page.textContent("#status");
+    answers.push({ set: i, ms: Date.now() - t0, criteria: said.trim(), status: status.trim() });
+    for (const m of [said, status]) {
+      assert.doesNotMatch(m, NOT_PLAIN, `bands set ${i}: “${m}”`);
+      assert.doesNotMatch(m, /raise the work budget|--budget|fmax/, `bands set ${i}: the page cannot raise a budget: “${m}”`);
+      if (/Too much work/.test(m)) assert.match(m, /On the page, /, `bands set ${i}: says what to change on the page`);
+    }
+    // A slider's end is never refused: the soil damping at its smallest is drawn.
+    if (Object.keys(set).length === 1) assert.doesNotMatch(said, /Not drawn/, `the bands at ${JSON.stringify(set)}: “${said}”`);
+    await alive(`bands set ${i}`, errors);
+  }
+  await writeFile(`${OUT}/fuzz-bands${VIEWPORT === "phone" ? "-phone" : ""}.json`, JSON.stringify(answers, null, 2));
+  await page.evaluate(() => {
+    document.getElementById("bands").open = false;
+  });
+  await page.click("#reset");
+  await settle(page);
 });
