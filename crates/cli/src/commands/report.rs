@@ -45,6 +45,9 @@ pub fn run(a: &ReportArgs) -> Result<Output, Failure> {
             ))
         }
         Error::InvalidOption { message, .. } => Failure::Input(format!("--duration: {message}")),
+        e @ Error::OverBudget { .. } => {
+            Failure::Input(format!("--fmax: {}", crate::output::over_budget(&e)))
+        }
         e => Failure::Input(format!("--fmin/--fmax: {e}")),
     })?;
     match a.format {

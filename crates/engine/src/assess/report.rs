@@ -6,12 +6,13 @@
 use serde::Serialize;
 
 use crate::assess::bands::{
-    level_why, margin_why, model_band_rms, velocity_level_db, BandRms, UNDERFLOW_WHY,
-    V_REF_ISO_M_S, V_REF_VDB_M_S,
+    band_levels, level_why, margin_why, velocity_level_db, BandRms, UNDERFLOW_WHY, V_REF_ISO_M_S,
+    V_REF_VDB_M_S,
 };
 use crate::assess::criteria::Criterion;
 use crate::assess::solve::criterion_margin;
 use crate::assess::stats::{Moments, TimeStats};
+use crate::budget::Budget;
 use crate::error::Error;
 use crate::format::sig4;
 use crate::model::ground::Model;
@@ -163,7 +164,8 @@ impl Report {
     ///
     /// # Errors
     /// [`Error::InvalidFrequencies`] for a bad band; the errors of [`TimeStats::new`] for a bad
-    /// duration.
+    /// duration; [`Error::OverBudget`] (key `fmax`) when the band levels would take more than
+    /// the default budget's integrand evaluations ([`band_levels`]).
     pub fn build(
         model: &Model,
         params: &Params,
@@ -172,8 +174,14 @@ impl Report {
         band: (f64, f64),
         duration_s: f64,
     ) -> Result<Self, Error> {
-        let bands = model_band_rms(model, Quantity::Velocity, band.0, band.1)?;
-        let overall = model.band_rms(Quantity::Velocity, band.0, band.1)?;
+        // The bands and the overall level on one work meter (`band_levels`).
+        let (bands, overall) = band_levels(
+            std::slice::from_ref(model),
+            Quantity::Velocity,
+            band.0,
+            band.1,
+            &Budget::default(),
+        )?;
         let moments = model.moments(Quantity::Velocity, band.0, band.1)?;
         Self::assemble(
             params,
@@ -200,8 +208,13 @@ impl Report {
         band: (f64, f64),
         duration_s: f64,
     ) -> Result<Self, Error> {
-        let bands = mix.third_octave_rms(Quantity::Velocity, band.0, band.1)?;
-        let overall = mix.band_rms(Quantity::Velocity, band.0, band.1)?;
+        let (bands, overall) = band_levels(
+            &mix.models(),
+            Quantity::Velocity,
+            band.0,
+            band.1,
+            &Budget::default(),
+        )?;
         let moments = mix.moments(Quantity::Velocity, band.0, band.1)?;
         let names: Vec<&str> = mix.streams().iter().map(|s| s.label.as_str()).collect();
         let note = format!(
