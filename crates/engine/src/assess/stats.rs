@@ -25,11 +25,16 @@
 
 use serde::Serialize;
 
+use crate::assess::bands::over_bands;
+use crate::budget::{Budget, Meter};
 use crate::error::Error;
 use crate::model::ground::{Method, Model};
-use crate::quad::{integrate, Map};
+use crate::quad::Map;
+use crate::quad::{integrate_noisy, Plan};
 use crate::spectrum::{Convention, Curve, FrequencyGrid, Quantity};
-use crate::tolerances::{BAND_MAX_EVALS, BAND_REL_TOL, RAIL_BAND_POINTS_PER_DECADE};
+use crate::tolerances::{
+    BAND_MAX_EVALS, BAND_NOISE_FACTOR, BAND_REL_TOL, GROUND_REL_TOL, RAIL_BAND_POINTS_PER_DECADE,
+};
 
 const TAU: f64 = core::f64::consts::TAU;
 
@@ -109,7 +114,8 @@ impl Model {
     ///
     /// # Errors
     /// [`Error::InvalidFrequencies`] if the band is not inside the engine's frequency range or
-    /// `f_lo >= f_hi`.
+    /// `f_lo >= f_hi`; [`Error::OverBudget`] (key `fmax`) if the four moments would take more
+    /// than the default budget's integrand evaluations ([`crate::budget::Meter`]).
     ///
     /// ```
     /// use groundvib_engine::{Model, Params, Quantity};
@@ -132,18 +138,45 @@ impl Model {
             .windows(2)
             .map(|w| Map::Identity.segment(w[0], w[1]))
             .collect();
+        // As the band RMS (`Model::band_rms_metered`): the rule stops at its integrand's
+        // noise, and the four moments share one work meter of the default budget.
+        let mut meter = Meter::new(&Budget::default());
+        meter.first_step = Meter::road_first_step(segs.len());
+        let plan = Plan {
+            rel_tol: BAND_REL_TOL,
+            abs_tol: 0.0,
+            max_evals: BAND_MAX_EVALS,
+            noise_factor: BAND_NOISE_FACTOR,
+        };
         let mut m = [0.0; 4];
         for (mk, k) in m.iter_mut().zip(ORDERS) {
-            let r = integrate(
+            if !meter.has_room() {
+                return Err(over_bands(&meter, f_lo, f_hi));
+            }
+            let used = core::cell::Cell::new(meter.used);
+            let r = integrate_noisy(
                 |lnf| {
                     let f = lnf.exp();
-                    self.psd_at(f, quantity, Convention::OneSidedHz) * f * (TAU * f).powi(k)
+                    let w = TAU * f;
+                    let g = self.ground_displacement_psd(w);
+                    used.set(used.get().saturating_add(g.evaluations as u64));
+                    let rel = g.abs_error / g.value;
+                    let noise = if g.value > 0.0 && rel > GROUND_REL_TOL {
+                        rel
+                    } else {
+                        0.0
+                    };
+                    let y = g.value * quantity.factor(w) * Convention::OneSidedHz.factor();
+                    (y * f * w.powi(k), noise)
                 },
                 &segs,
-                BAND_REL_TOL,
-                0.0,
-                BAND_MAX_EVALS,
+                plan,
+                || used.get() < meter.allowance,
             );
+            meter.used = used.get();
+            if !r.converged && !meter.has_room() {
+                return Err(over_bands(&meter, f_lo, f_hi));
+            }
             *mk = r.value.max(0.0);
         }
         Ok(Moments::from_array(m, (f_lo, f_hi)))
