@@ -4,6 +4,7 @@
 
 use groundvib_engine::model::railway::{not_a_number, RailwayConfig};
 use groundvib_engine::params::{spec, ParamSpec};
+use groundvib_engine::tolerances::ECHO_MAX_CHARS;
 use groundvib_engine::{Error, Params, RawParams};
 use serde::de::{DeserializeOwned, Visitor};
 use serde::{Deserializer, Serialize};
@@ -49,10 +50,59 @@ impl Failure {
 impl core::fmt::Display for Failure {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         match self {
+            Self::Input(Error::OverBudget { key, message }) => {
+                f.write_str(&page_over_budget(key, message))
+            }
             Self::Input(e) => e.fmt(f),
             Self::State(m) | Self::Canvas(m) => f.write_str(m),
         }
     }
+}
+
+/// A refusal by the work budget in the page's words: the engine's account of the cost and
+/// what to change on the page (the page has no budget to raise, unlike the command line's
+/// `--budget`): the control of `key` and the value of it that fits, when the engine gives one.
+pub fn page_over_budget(key: &str, message: &str) -> String {
+    // The engine's message ends "…; KEY = FIT would fit" when a value fits.
+    let fit = message
+        .rsplit_once(&format!("{key} = "))
+        .and_then(|(_, t)| t.strip_suffix(" would fit"))
+        .map(str::to_owned);
+    let advice = match (key, &fit) {
+        ("realisations", Some(x)) => format!(
+            "On the page, lower the number of realisations to {x} (or fewer) and simulate again."
+        ),
+        ("samples", Some(x)) => {
+            format!("On the page, lower Samples N to {x} (or fewer) and compute again.")
+        }
+        ("fmax", _) => "On the page, move a damping slider (soil damping D, the damping ratios \
+             ξ1 and ξ2) or the speed back from the end of its range: the panel cannot resolve \
+             peaks this sharp within its time. The command line's groundvib bands computes it \
+             with a larger budget."
+            .to_owned(),
+        (k, x) => match (spec(k), x) {
+            (Ok(s), Some(x)) => format!(
+                "On the page, set {} ({}) to {x} {} and try again.",
+                s.description, s.symbol, s.unit
+            ),
+            (Ok(s), None) => format!(
+                "On the page, move {} ({}) back from the end of its range.",
+                s.description, s.symbol
+            ),
+            _ => "On the page, move the last changed value back from the end of its range."
+                .to_owned(),
+        },
+    };
+    // The page has no budget of its own to raise and no band range to narrow: its limit, in
+    // its words, and no advice about the command line's options.
+    let mut said = message.replace("the budget's", "the page's limit of");
+    if key == "fmax" {
+        if let Some((_, rest)) = said.split_once(": ") {
+            said = rest.to_owned();
+        }
+        said = said.replace(", and a lower fmax takes less", "");
+    }
+    format!("Too much work for the page at once: {said}. {advice}")
 }
 
 /// A [`Failure::State`] (no curve yet, a finished reader, …).
@@ -88,6 +138,20 @@ pub fn to_js_error(e: impl Into<Failure>) -> JsValue {
         }
     }
     err.into()
+}
+
+/// `s` cut to [`ECHO_MAX_CHARS`] characters with "…" and its length, for echoing a name or a
+/// value the user gave (as the command line's readers do).
+pub fn cut(s: &str) -> String {
+    let n = s.chars().count();
+    if n > ECHO_MAX_CHARS {
+        format!(
+            "{}… ({n} characters)",
+            s.chars().take(ECHO_MAX_CHARS).collect::<String>()
+        )
+    } else {
+        s.to_owned()
+    }
 }
 
 /// A value for a message: its text, or its debug form.
@@ -126,10 +190,18 @@ fn read_params(obj: &JsValue) -> Result<Params, Error> {
             ));
         }
         for (key, value) in entries(obj) {
-            spec(&key)?;
+            // A name or value the user gave is echoed cut (a 200 000-character key from an
+            // imported file was written back whole into the page's message).
+            spec(&key).map_err(|e| match e {
+                Error::UnknownKey { known, .. } => Error::UnknownKey {
+                    key: cut(&key),
+                    known,
+                },
+                e => e,
+            })?;
             let x = value.as_f64().ok_or_else(|| Error::NotANumber {
                 key: key.clone(),
-                text: shown(&value),
+                text: cut(&shown(&value)),
             })?;
             raw.set(&key, x)?;
         }
@@ -301,5 +373,56 @@ impl From<&ParamSpec> for SpecJs {
             allowed: s.allowed,
             reason: s.reason,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::page_over_budget;
+    use groundvib_engine::budget::Budget;
+    use groundvib_engine::model::simulation::Simulation;
+    use groundvib_engine::{Error, Params};
+
+    #[test]
+    fn the_page_says_what_to_change_on_the_page() {
+        let p = Params::paper().with("u0", 1e-3).unwrap();
+        let sim = Simulation::new(&p, 4096.0, 30.0).unwrap();
+        let Err(Error::OverBudget { key, message }) = sim.check_budget(1, &Budget::default())
+        else {
+            panic!("u0 = 1e-3 fits")
+        };
+        let m = page_over_budget(&key, &message);
+        assert!(
+            m.contains("On the page, set Mean axle spacing (u0) to "),
+            "{m}"
+        );
+        assert!(m.ends_with(" m and try again."), "{m}");
+        assert!(!m.contains("raise") && !m.contains("--budget"), "{m}");
+        let sim = Simulation::new(&Params::paper(), 4096.0, 30.0).unwrap();
+        let Err(Error::OverBudget { key, message }) = sim.check_budget(4096, &Budget::default())
+        else {
+            panic!("4096 realisations fit")
+        };
+        let m = page_over_budget(&key, &message);
+        assert!(m.contains("lower the number of realisations to "), "{m}");
+        let m = page_over_budget(
+            "fmax",
+            "fmax = 100: the band levels of 0.5 to 100 Hz would take more than the budget's 4e7 \
+             integrand evaluations; the bands up to 8.9 Hz took 3e7 of them, and a lower fmax \
+             takes less",
+        );
+        assert!(m.contains("damping slider") && !m.contains("fmax"), "{m}");
+        assert!(m.contains("the page's limit of 4e7"), "{m}");
+    }
+
+    #[test]
+    fn an_echo_is_cut() {
+        let long = "k".repeat(200_000);
+        let c = super::cut(&long);
+        assert!(
+            c.len() < 120 && c.contains('…') && c.contains("200000 characters"),
+            "{c}"
+        );
+        assert_eq!(super::cut("v"), "v");
     }
 }
