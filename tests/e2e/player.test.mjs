@@ -269,24 +269,21 @@ test("player: the picked frequency is marked on the main plot, and a tap (phone)
   await settle(page);
   const mark = await page.evaluate(() => {
     const l = window.groundvibExplorer.layout();
-    const { x_px: [x0, x1], y_px: [y0, y1], f_range: [f0, f1] } = l.frame;
-    const x = Math.round(x0 + (Math.log(1.38 / f0) / Math.log(f1 / f0)) * (x1 - x0));
+    const { x_px: [x0, x1], f_range: [f0, f1] } = l.frame;
+    const line = document.querySelector(".canvas-wrap .pick-line");
     const o = document.getElementById("psd-overlay");
-    const d = o.getContext("2d").getImageData(0, 0, o.width, o.height).data;
-    const green = (i) => d[i + 3] > 100 && d[i] < 60 && d[i + 1] > 120 && d[i + 2] > 80 && d[i + 2] < 150;
-    let atX = 0;
-    let elsewhere = 0;
-    for (let y = Math.ceil(y0); y < y1; y++) {
-      for (let c = Math.ceil(x0); c < x1; c++) {
-        if (!green((y * o.width + c) * 4)) continue;
-        if (Math.abs(c - x) <= 2) atX++;
-        else if (Math.abs(c - x) > 200 && y > y0 + 20 * devicePixelRatio) elsewhere++; // below the line's label
-      }
-    }
-    return { atX, elsewhere, height: y1 - y0 };
+    const r = line.getBoundingClientRect();
+    const wrap = o.getBoundingClientRect();
+    return {
+      want: x0 + (Math.log(1.38 / f0) / Math.log(f1 / f0)) * (x1 - x0), // device column
+      at: (r.left - wrap.left) * (o.width / wrap.width),
+      shown: !line.hidden && r.height > 0.3 * wrap.height,
+      label: line.textContent,
+    };
   });
-  assert.ok(mark.atX > mark.height * 0.3, `the dashed line at 1.38 Hz: ${JSON.stringify(mark)}`);
-  assert.equal(mark.elsewhere, 0);
+  assert.ok(mark.shown, JSON.stringify(mark));
+  assert.ok(Math.abs(mark.at - mark.want) <= 3 * (await page.evaluate(() => devicePixelRatio)), `the dashed line at 1.38 Hz: ${JSON.stringify(mark)}`);
+  assert.equal(mark.label, "picked 1.38 Hz");
   const box = await page.$eval("#psd-overlay", (e) => {
     const r = e.getBoundingClientRect();
     return { x: r.left + r.width / 2, y: r.top + r.height / 2 };

@@ -7,8 +7,6 @@ import { pixelRatio } from "../core/limits.js";
 
 /** The crosshair's colour (Okabe–Ito vermillion). */
 const COLOR = [213, 94, 0];
-/** The picked frequency's line (Okabe–Ito bluish green), as the teaching panels' dashed line. */
-const PICK_COLOR = [0, 158, 115];
 
 /**
  * Wire the plot. `explorer.probe(x)` reads the curve under device pixel x; `limits`: the
@@ -57,34 +55,46 @@ export function setupPlot({ model, canvas, overlay, explorer, limits, onResize }
     // (a cleared canvas is sent to the compositor again at the next frame: only when needed)
     if (marked) octx.clearRect(0, 0, overlay.width, overlay.height);
     marked = false;
-    drawPick();
   };
   /**
    * The picked frequency (the model's pick, the teaching panels' and the link's f=) as a
-   * dashed vertical line with its value: the frame's frequency axis is logarithmic from
-   * f_range[0] at pixel column x_px[0] to f_range[1] at x_px[1].
+   * dashed vertical line with its value: a positioned element over the plot (web/style.css
+   * .pick-line), moved with a transform, so that a redraw does not repaint and re-upload a
+   * canvas of the plot's size (drawn on the overlay it cost 1.6 ms a redraw). The frame's
+   * frequency axis is logarithmic from f_range[0] at device column x_px[0] to f_range[1] at
+   * x_px[1]; device pixels are turned into CSS pixels by the box the ResizeObserver keeps.
    */
+  const pickLine = document.createElement("div");
+  pickLine.className = "pick-line";
+  pickLine.setAttribute("aria-hidden", "true");
+  pickLine.hidden = true;
+  const pickLabel = document.createElement("span");
+  pickLine.append(pickLabel);
+  overlay.after(pickLine);
+  let pickShown = "";
   function drawPick() {
     const l = explorer.layout();
     const f = model.get().pick;
-    if (!l || !l.frame || !(f > 0)) return;
+    const off = () => {
+      if (!pickLine.hidden) pickLine.hidden = true;
+      pickShown = "";
+    };
+    if (!l || !l.frame || !(f > 0) || !box || !overlay.width) return off();
     const { x_px: [x0, x1], y_px: [y0, y1], f_range: [f0, f1] } = l.frame;
-    if (!(f >= f0 && f <= f1)) return;
-    const x = x0 + (Math.log(f / f0) / Math.log(f1 / f0)) * (x1 - x0);
-    marked = true;
-    octx.strokeStyle = `rgba(${PICK_COLOR.join(", ")}, 0.9)`;
-    octx.lineWidth = Math.max(1, dpr);
-    octx.setLineDash([6 * dpr, 4 * dpr]);
-    octx.beginPath();
-    octx.moveTo(x, y0);
-    octx.lineTo(x, y1);
-    octx.stroke();
-    octx.setLineDash([]);
-    octx.fillStyle = `rgb(${PICK_COLOR.join(", ")})`;
-    octx.font = `${Math.round(11 * dpr)}px sans-serif`;
-    const label = `picked ${fmt(f)} Hz`;
-    const w = octx.measureText(label).width;
-    octx.fillText(label, x + 4 * dpr + w > x1 ? x - 4 * dpr - w : x + 4 * dpr, y0 + 12 * dpr);
+    if (!(f >= f0 && f <= f1)) return off();
+    const css = box[0] / overlay.width; // CSS px per device px
+    const x = (x0 + (Math.log(f / f0) / Math.log(f1 / f0)) * (x1 - x0)) * css;
+    const flip = x > 0.7 * box[0];
+    const key = `${x.toFixed(1)}|${(y0 * css).toFixed(1)}|${(y1 * css).toFixed(1)}|${f}|${flip}`;
+    if (key === pickShown) return;
+    pickShown = key;
+    pickLine.style.transform = `translate(${x.toFixed(1)}px, ${(y0 * css).toFixed(1)}px)`;
+    pickLine.style.height = `${((y1 - y0) * css).toFixed(1)}px`;
+    pickLine.classList.toggle("flip", flip);
+    pickLabel.textContent = `picked ${fmt(f)} Hz`;
+    pickLine.dataset.hz = String(f);
+    pickLine.dataset.x = String(x / css); // the device column, for the tests
+    pickLine.hidden = false;
   }
   function read(e) {
     const rect = overlay.getBoundingClientRect();
@@ -127,12 +137,13 @@ export function setupPlot({ model, canvas, overlay, explorer, limits, onResize }
 
   model.onChange(({ changed }) => {
     if (changed.has("pick") && !changed.has("shown")) {
-      if (!marked || !touchRead) clear();
+      drawPick();
       return;
     }
     if (!changed.has("shown")) return;
     touchRead = false;
     clear();
+    drawPick();
     cross.textContent = PROMPT; // the units may have changed
   });
 
