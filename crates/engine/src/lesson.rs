@@ -47,6 +47,16 @@ pub const MAX_OPTIONS: usize = 10;
 pub const MAX_TEXT: usize = 20_000;
 /// The longest lesson, minutes.
 pub const MAX_MINUTES: f64 = 240.0;
+/// The fields a number question may have (the page's binding refuses any other too).
+pub const NUMBER_QUESTION_FIELDS: [&str; 7] = [
+    "kind",
+    "prompt",
+    "quantity",
+    "args",
+    "tolerance",
+    "hint",
+    "explain",
+];
 /// The default relative tolerance of a number question.
 pub const DEFAULT_TOLERANCE: f64 = 0.05;
 /// The largest relative tolerance of a number question.
@@ -543,20 +553,7 @@ fn question(n: usize, v: &Value, state: &LinkState) -> Result<Question, Error> {
     )?;
     match kind {
         "number" => {
-            only(
-                obj,
-                &[
-                    "kind",
-                    "prompt",
-                    "quantity",
-                    "args",
-                    "tolerance",
-                    "hint",
-                    "explain",
-                ],
-                n,
-                "question.",
-            )?;
+            only(obj, &NUMBER_QUESTION_FIELDS, n, "question.")?;
             let name = match obj.get("quantity") {
                 Some(Value::String(s)) => s,
                 Some(v) => {

@@ -631,6 +631,34 @@ impl Model {
         Ok((rms.unwrap_or(0.0), meter.used))
     }
 
+    /// One value of a metered band integrand in `ln f` (for [`integrate_noisy`]): the
+    /// one-sided per-Hz PSD of `quantity` times `f` at `f = exp(lnf)`, the relative noise of
+    /// its eq. (6) value where that is worse than eq. (6)'s own tolerance (else 0: its error
+    /// estimates are otherwise far above its actual errors), and `ω = 2πf`; the wavenumber
+    /// integral's evaluations are added to `used`. The band levels and the spectral moments
+    /// (`assess::stats`, which weight it by `ω^k`) share it.
+    pub(crate) fn band_integrand(
+        &self,
+        quantity: Quantity,
+        lnf: f64,
+        used: &core::cell::Cell<u64>,
+    ) -> (f64, f64, f64) {
+        let f = lnf.exp();
+        let w = TAU * f;
+        let g = self.ground_displacement_psd(w);
+        used.set(used.get().saturating_add(g.evaluations as u64));
+        let rel = g.abs_error / g.value;
+        let noise = if g.value > 0.0 && rel > GROUND_REL_TOL {
+            rel
+        } else {
+            0.0
+        };
+        (
+            g.value * quantity.factor(w) * Convention::OneSidedHz.factor() * f,
+            noise,
+            w,
+        )
+    }
     /// [`Model::band_rms`] on a work meter shared with other band integrals
     /// ([`crate::budget::Meter`]): the integral starts only if the meter has room, and its
     /// rule stops refining when the meter has none; `Ok(None)` then (the meter's `ran_out`
@@ -686,19 +714,7 @@ impl Model {
         };
         let r = integrate_noisy(
             |lnf| {
-                let f = lnf.exp();
-                let w = TAU * f;
-                let g = self.ground_displacement_psd(w);
-                used.set(used.get().saturating_add(g.evaluations as u64));
-                // Only a value known worse than eq. (6)'s own tolerance is noise to the band
-                // rule (its error estimates are otherwise far above its actual errors).
-                let rel = g.abs_error / g.value;
-                let noise = if g.value > 0.0 && rel > GROUND_REL_TOL {
-                    rel
-                } else {
-                    0.0
-                };
-                let y = g.value * quantity.factor(w) * Convention::OneSidedHz.factor() * f;
+                let (y, noise, _) = self.band_integrand(quantity, lnf, &used);
                 (y, noise)
             },
             &segs,

@@ -41,16 +41,8 @@ struct Asked {
     explain: Option<String>,
 }
 
-/// The fields of a question the binding reads (a number question's).
-const QUESTION_FIELDS: [&str; 7] = [
-    "kind",
-    "prompt",
-    "quantity",
-    "args",
-    "tolerance",
-    "hint",
-    "explain",
-];
+/// The fields of a question the binding reads (a number question's, as the lesson reader).
+const QUESTION_FIELDS: [&str; 7] = lesson::NUMBER_QUESTION_FIELDS;
 
 /// A lesson answer: `{value, unit}`.
 #[derive(Serialize)]

@@ -33,7 +33,7 @@ use crate::quad::Map;
 use crate::quad::{integrate_noisy, Plan};
 use crate::spectrum::{Convention, Curve, FrequencyGrid, Quantity};
 use crate::tolerances::{
-    BAND_MAX_EVALS, BAND_NOISE_FACTOR, BAND_REL_TOL, GROUND_REL_TOL, RAIL_BAND_POINTS_PER_DECADE,
+    BAND_MAX_EVALS, BAND_NOISE_FACTOR, BAND_REL_TOL, RAIL_BAND_POINTS_PER_DECADE,
 };
 
 const TAU: f64 = core::f64::consts::TAU;
@@ -156,18 +156,8 @@ impl Model {
             let used = core::cell::Cell::new(meter.used);
             let r = integrate_noisy(
                 |lnf| {
-                    let f = lnf.exp();
-                    let w = TAU * f;
-                    let g = self.ground_displacement_psd(w);
-                    used.set(used.get().saturating_add(g.evaluations as u64));
-                    let rel = g.abs_error / g.value;
-                    let noise = if g.value > 0.0 && rel > GROUND_REL_TOL {
-                        rel
-                    } else {
-                        0.0
-                    };
-                    let y = g.value * quantity.factor(w) * Convention::OneSidedHz.factor();
-                    (y * f * w.powi(k), noise)
+                    let (y, noise, w) = self.band_integrand(quantity, lnf, &used);
+                    (y * w.powi(k), noise)
                 },
                 &segs,
                 plan,
