@@ -15,6 +15,17 @@ const SEED_MAX = 2 ** 53;
 /** The road names of presets= (the road class select's values are "paper" and "A" … "H"). */
 export const ROAD_LETTERS = ["A", "B", "C", "D", "E", "F", "G", "H"];
 export const DEMO_NAMES = ["open", "receivers", "duration", "rseed", "rdur", "presets", "reveal", "lesson", "step", "lesson-url"];
+/** The lesson player's place in a link (web/player/): not part of a step's state. */
+export const PLACE_NAMES = ["lesson", "step", "lesson-url"];
+
+/** The entries of a fragment (`#a=1&b=2` or without `#`), each with its decoded name: [{entry, name}]. */
+export function fragmentEntries(hash) {
+  return hash
+    .replace(/^#/, "")
+    .split("&")
+    .filter((e) => e)
+    .map((entry) => ({ entry, name: decodeURIComponent(entry.split("=")[0]) }));
+}
 
 /** The kind of a name of presets=: "road" for road-paper and road-a … road-h, else the preset's kind. */
 export function presetKind(name, presetKinds) {

@@ -3,10 +3,7 @@
 // the "hide the numbers until revealed" flag (reveal=0) and "Copy as a lesson step". The
 // player itself (web/player/player.js) and its worker are fetched when a lesson is first
 // opened; until then the place the link named is kept and written back unchanged.
-import { PANELS } from "../link/demo.js";
-
-/** The link's own entries of the lesson player, left out of a step's state. */
-const PLACE_NAMES = ["lesson", "step", "lesson-url"];
+import { PANELS, PLACE_NAMES, fragmentEntries } from "../link/demo.js";
 
 /**
  * `ctx`: what the player needs of the page ({model, applyLink(hash) → the link read,
@@ -55,10 +52,9 @@ export function lessonEntry(ctx) {
   /** The state now as a lesson step: {text, state (the link's fragment, without the lesson's place), open}. */
   function stepJson() {
     ctx.writeLink();
-    const state = location.hash
-      .replace(/^#/, "")
-      .split("&")
-      .filter((e) => e && !PLACE_NAMES.includes(decodeURIComponent(e.split("=")[0])))
+    const state = fragmentEntries(location.hash)
+      .filter((e) => !PLACE_NAMES.includes(e.name))
+      .map((e) => e.entry)
       .join("&");
     const open = PANELS.filter((id) => byId(id) && byId(id).open);
     return { text: "", state, open };

@@ -13,6 +13,7 @@ import { showStep } from "./step-view.js";
 import { progressOf, saveProgress } from "./store.js";
 import { courseList, fetchJson, lessonText, ownFile } from "./course.js";
 import { printWorksheet } from "./worksheet.js";
+import { PLACE_NAMES, fragmentEntries } from "../link/demo.js";
 
 const WORKER_URL = new URL("./worker.js", import.meta.url);
 
@@ -133,10 +134,7 @@ export function createPlayer(ctx) {
     showCourse,
     async openFromLink({ lesson, lessonUrl, step }) {
       // a link with more than the place says the state itself (a student's or a teacher's)
-      const more = location.hash
-        .replace(/^#/, "")
-        .split("&")
-        .some((e) => e && !["lesson", "step", "lesson-url", "reveal"].includes(decodeURIComponent(e.split("=")[0])));
+      const more = fragmentEntries(location.hash).some((e) => !PLACE_NAMES.includes(e.name) && e.name !== "reveal");
       await openLesson(lesson ? { lesson } : { lessonUrl }, step || 0, { keepState: more });
     },
     /** The link's entries of the lesson open: {lesson | lessonUrl, step}. */

@@ -4,12 +4,7 @@
 // within the question's relative tolerance (`judge_answer`: a decimal comma is accepted). A
 // choice question names its right option. A wrong answer gets the hint and may be tried again.
 import { fmt } from "../core/format.js";
-
-const el = (tag, props = {}, text) => {
-  const e = Object.assign(document.createElement(tag), props);
-  if (text !== undefined) e.textContent = text;
-  return e;
-};
+import { el } from "./dom.js";
 
 /** A typed number as the engine reads it (lesson::read_answer: one decimal comma allowed), or NaN. */
 export function readTyped(text) {

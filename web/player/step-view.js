@@ -2,12 +2,7 @@
 // state it sets (through the page's link reader), the panels it opens, what it highlights, a
 // prediction to make before its change is applied, and its question (web/player/question.js).
 import { questionView } from "./question.js";
-
-const el = (tag, props = {}, text) => {
-  const e = Object.assign(document.createElement(tag), props);
-  if (text !== undefined) e.textContent = text;
-  return e;
-};
+import { el } from "./dom.js";
 
 /** The state drawn now as a pin ({params, railway}), or null before the first curve. */
 function currentPin(model) {

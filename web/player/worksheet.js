@@ -5,12 +5,7 @@
 // style sheet alone (body.print-worksheet); the student's step is set up again afterwards.
 import { fmt } from "../core/format.js";
 import { applyStep } from "./step-view.js";
-
-const el = (tag, props = {}, text) => {
-  const e = Object.assign(document.createElement(tag), props);
-  if (text !== undefined) e.textContent = text;
-  return e;
-};
+import { el } from "./dom.js";
 
 /**
  * Build the worksheet of the lesson `open` ({lesson}) and print it. `ctx`: the player's page
