@@ -33,7 +33,7 @@ export async function applyStep(step, { ctx, pin = false }) {
   }
 }
 
-/** Mark what the step highlights (a slider's row, a readout, a panel: opened), and nothing else. */
+/** Outline what the step highlights (a slider's row, a readout, a panel: opened), and nothing else; the page does not scroll. */
 export function highlight(name) {
   for (const e of document.querySelectorAll(".lesson-highlight")) e.classList.remove("lesson-highlight");
   if (!name) return;
@@ -42,8 +42,8 @@ export function highlight(name) {
   if (target.matches("input[type=range]")) target = target.closest("div") || target;
   if (target.matches("details")) target.open = true;
   if (target.matches("canvas")) target = target.closest(".canvas-wrap") || target;
+  // outlined, not scrolled to: scrolling would take the plot and the lesson's text out of sight
   target.classList.add("lesson-highlight");
-  if (!target.closest(".plot")) target.scrollIntoView({ block: "nearest" });
 }
 
 /**
